@@ -1,0 +1,152 @@
+// EFG cantilever study `efg.cantilever.newmark`: free vibration of the thesis beam (§6.4.1)
+// released from its static tip-load shape; period error and amplitude decay of average
+// acceleration (1/2, 1/4) and of the thesis's (1.5, 0.8) against dt, and the energy drift.
+// Oracle: the Newmark amplification matrix (oracles/newmark_amplification) at
+// Omega = omega_1 dt, omega_1 the first frequency of the same EFG model.
+#include "cantilever_efg_model.hpp"
+#include "cantilever_efg_studies.hpp"
+
+#include "newmark_amplification.hpp"
+
+#include "efg/modal.hpp"
+#include "efg/newmark.hpp"
+#include "efg/static_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace demefg::cases {
+
+using namespace efg_study;
+
+Study cantilever_newmark_study(const StudyOptions& options) {
+    const auto t0 = Clock::now();
+    Study st;
+    st.id = "efg.cantilever.newmark";
+    st.title = "Newmark free vibration of the thesis beam released from its static tip-load shape";
+    st.question = "Do period error and amplitude decay of (1/2, 1/4) and the thesis's (1.5, 0.8) "
+                  "follow the amplification-matrix prediction, with orders 2 and 1? Is energy "
+                  "conserved by the average-acceleration rule?";
+    st.oracle = "Newmark amplification matrix (oracles/newmark_amplification), Omega = omega_1 dt "
+                "with omega_1 the first frequency of the same EFG model";
+    st.acceptance = "mode-1 eigenvalue recovered from the kernel's response equals the oracle's "
+                    "to 1e-6 (phase and modulus); period-error order of (1/2, 1/4) in [1.9, 2.1] "
+                    "and decrement order of (1.5, 0.8) in [0.9, 1.1] (leading terms Omega^2/12 "
+                    "and (gamma - 1/2) Omega / 2 dominate for Omega <= 0.32); energy drift of "
+                    "(1/2, 1/4) below 1e-9";
+    CantileverEfgParameters p = thesis_beam();
+    p.nodes_x = 11;
+    p.nodes_y = 3;
+    const ClampedBeam beam(p);
+    const efg::SparseMatrix& k = beam.model.stiffness;
+    const efg::ModalResult modes = efg::modal_analysis(k, beam.mass, 1);
+    const double omega = modes.angular_frequencies(0);
+    const double period = 2.0 * std::numbers::pi / omega;
+    const Eigen::VectorXd mphi = beam.mass * modes.mode_shapes.col(0); // q_1 = phi_1^T M U
+    const Eigen::VectorXd u0 = efg::StaticSolver(k).solve(beam.model.force);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(u0.size());
+    const efg::SparseMatrix no_damping;
+
+    Table t{"efg_cantilever_newmark",
+            {"gamma", "beta", "steps_per_period", "dt [s]", "omega_dt", "period_error",
+             "period_error_oracle", "log_decrement", "log_decrement_oracle", "spectral_radius",
+             "spectral_radius_oracle", "energy_drift", "wall_time_per_step [s]"},
+            {}};
+    std::vector<int> steps = {20, 40, 80, 160, 320};
+    if (options.quick) steps.pop_back();
+    double worst_match = 0.0, drift_trapezoidal = 0.0;
+    bool dissipates = true;
+    for (auto [gamma, beta] : {std::pair{0.5, 0.25}, std::pair{1.5, 0.8}}) {
+        for (int n : steps) {
+            const double dt = period / n;
+            efg::NewmarkIntegrator integrator(beam.mass, no_damping, k, {gamma, beta, dt});
+            integrator.initialise(u0, zero, zero);
+            const double e0 = integrator.kinetic_energy() + integrator.strain_energy();
+            std::vector<double> q{mphi.dot(u0)};
+            double drift = 0.0;
+            const auto t1 = Clock::now();
+            for (int s = 0; s < 2 * n; ++s) {
+                integrator.step(zero);
+                q.push_back(mphi.dot(integrator.displacement()));
+                drift = std::max(
+                    drift,
+                    std::abs((integrator.kinetic_energy() + integrator.strain_energy()) / e0 -
+                             1.0));
+            }
+            const double per_step = seconds_since(t1) / (2 * n);
+            const double e_end = integrator.kinetic_energy() + integrator.strain_energy();
+            // The modal coordinate obeys q_{j+1} = c1 q_j - c2 q_{j-1} exactly (the 3x3 map has
+            // one zero eigenvalue); c1 = 2 Re(lambda), c2 = |lambda|^2 by least squares.
+            Eigen::MatrixXd a(q.size() - 2, 2);
+            Eigen::VectorXd b(q.size() - 2);
+            for (std::size_t j = 1; j + 1 < q.size(); ++j) {
+                a(j - 1, 0) = q[j];
+                a(j - 1, 1) = -q[j - 1];
+                b(j - 1) = q[j + 1];
+            }
+            const Eigen::Vector2d c = a.colPivHouseholderQr().solve(b);
+            const std::complex<double> lambda =
+                0.5 * (c(0) + std::sqrt(std::complex<double>(c(0) * c(0) - 4.0 * c(1))));
+            const double phase = std::abs(std::arg(lambda)), radius = std::abs(lambda);
+            const oracle::NewmarkSpectrum o = oracle::newmark_spectrum(gamma, beta, omega * dt);
+            const double period_error = omega * dt / phase - 1.0;
+            const double decrement = -n * std::log(radius); // per exact period T = n dt
+            const double decrement_oracle = -n * std::log(std::abs(o.principal_eigenvalue));
+            worst_match = std::max({worst_match, std::abs(phase / o.phase_per_step - 1.0),
+                                    std::abs(radius - std::abs(o.principal_eigenvalue))});
+            if (gamma == 0.5)
+                drift_trapezoidal = std::max(drift_trapezoidal, drift);
+            else
+                dissipates = dissipates && e_end < e0;
+            t.add_row({gamma, beta, (long long)n, dt, omega * dt, period_error, o.period_elongation,
+                       decrement, decrement_oracle, radius, o.spectral_radius, drift, per_step});
+        }
+    }
+    st.tables.push_back(t);
+    const auto rows_of = [&](double gamma, const std::string& column) {
+        std::vector<double> x, y;
+        const std::size_t g = t.column_index("gamma"), c = t.column_index(column),
+                          d = t.column_index("dt [s]");
+        for (const auto& r : t.rows)
+            if (std::get<double>(r[g]) == gamma) {
+                x.push_back(std::get<double>(r[d]));
+                y.push_back(std::get<double>(r[c]));
+            }
+        return std::pair{x, y};
+    };
+    const auto [dt_a, pe_a] = rows_of(0.5, "period_error");
+    const auto [dt_b, ld_b] = rows_of(1.5, "log_decrement");
+    const double order_period = observed_order(dt_a, pe_a);
+    const double order_decay = observed_order(dt_b, ld_b);
+    st.check("the kernel's mode-1 eigenvalue matches the amplification-matrix oracle to 1e-6",
+             worst_match < 1e-6,
+             "worst relative phase / modulus difference " + fmt_digits(worst_match));
+    st.check("average acceleration (1/2, 1/4): period error of order 2 (band [1.9, 2.1])",
+             order_period >= 1.9 && order_period <= 2.1,
+             "observed order " + fmt_digits(order_period));
+    st.check("thesis (1.5, 0.8): logarithmic decrement of order 1 (band [0.9, 1.1])",
+             order_decay >= 0.9 && order_decay <= 1.1, "observed order " + fmt_digits(order_decay));
+    st.check("average acceleration conserves the energy (drift < 1e-9)", drift_trapezoidal < 1e-9,
+             "max |E/E0 - 1| = " + fmt_digits(drift_trapezoidal));
+    st.check("(1.5, 0.8) dissipates energy", dissipates, "final energy below initial in every run");
+    Figure f = log_log("efg_cantilever_newmark", "Newmark: period error and decrement vs dt",
+                       "dt [s]", "error");
+    f.curves.push_back(curve(t.name, "dt [s]", "period_error",
+                             "(1/2, 1/4) period error, slope " + fmt_digits(order_period, 3),
+                             "gamma", "0.5"));
+    f.curves.push_back(curve(t.name, "dt [s]", "log_decrement",
+                             "(1.5, 0.8) log decrement, slope " + fmt_digits(order_decay, 3),
+                             "gamma", "1.5"));
+    st.figures.push_back(f);
+    st.discussion = "omega_1 = " + fmt_digits(omega, 6) + " rad/s (EFG 11 x 3 nodes).";
+    st.wall_seconds = seconds_since(t0);
+    return st;
+}
+
+} // namespace demefg::cases
