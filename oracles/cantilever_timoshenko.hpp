@@ -9,6 +9,10 @@
 // (with thickness t the stresses are per the full section; for t = 1 they reduce to the
 // textbook per-unit-thickness form). The end traction is t_y = tau_xy(L, y) on x = L, and
 // it integrates to P over the section.
+//
+// Plane strain (eps_zz = 0): the stresses are statically determinate and unchanged; the
+// displacements follow from the plane-stress ones with E' = E / (1 - nu^2) and
+// nu' = nu / (1 - nu) (Timoshenko & Goodier §17), -1 < nu < 0.5.
 #pragma once
 
 #include <array>
@@ -22,10 +26,12 @@ struct CantileverBeam {
     double youngs_modulus = 3e7; ///< E [Pa]
     double poisson_ratio = 0.3;  ///< nu [-]
     double load = 1000.0;        ///< P [N], total end shear along +y
+    bool plane_strain = false;   ///< false: plane stress (the textbook case)
     double second_moment() const { return thickness * depth * depth * depth / 12.0; } ///< I [m^4]
 };
 
-/// Throws std::invalid_argument unless L, D, t, E > 0 and -1 < nu <= 0.5.
+/// Throws std::invalid_argument unless L, D, t, E > 0 and -1 < nu <= 0.5 (plane stress) or
+/// -1 < nu < 0.5 (plane strain).
 void validate(const CantileverBeam& beam);
 
 /// [u_x, u_y] [m] at (x, y).

@@ -1,6 +1,7 @@
 # EFG kernel tests (thesis §2.3.3, §6.2-6.3): shape functions and oracles (unit), the
 # cantilever studies (verification, asserting each Study's checks), bad input (stress).
 demefg_add_test(efg_shape_functions SOURCES efg_shape_functions.cpp LABELS unit LIBS demefg_core)
+demefg_add_test(efg_nitsche SOURCES efg_nitsche.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_oracles SOURCES efg_oracles.cpp LABELS unit LIBS demefg_oracles)
 foreach(_t efg_static_studies efg_dynamic_studies)
   demefg_add_test(${_t} SOURCES ${_t}.cpp LABELS verification LIBS demefg_cases)

@@ -1,5 +1,6 @@
 // Self-tests of the EFG oracles (label unit): limits and internal consistency, no kernel code.
 #define BOOST_TEST_MODULE efg_oracles
+#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include "cantilever_euler_bernoulli.hpp"
@@ -11,20 +12,27 @@
 
 using namespace demefg::oracle;
 
-// Requirement: the T&G stresses follow from the T&G displacements by plane-stress Hooke's law,
-// satisfy equilibrium, and the end shear integrates to P.
-BOOST_AUTO_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibrium) {
-    const CantileverBeam b; // L = 48, D = 12, E = 3e7, nu = 0.3, P = 1000
+// Requirement: the T&G stresses follow from the T&G displacements by Hooke's law (plane stress,
+// and plane strain with its own D matrix), satisfy equilibrium, and the end shear integrates
+// to P.
+BOOST_DATA_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibrium,
+                     boost::unit_test::data::make({false, true}), plane_strain) {
+    CantileverBeam b; // L = 48, D = 12, E = 3e7, nu = 0.3, P = 1000
+    b.plane_strain = plane_strain;
     const double E = b.youngs_modulus, nu = b.poisson_ratio, G = E / (2 * (1 + nu));
+    // sigma_xx = c (eps_xx + r eps_yy), sigma_yy = c (eps_yy + r eps_xx), tau = G gamma:
+    // plane stress c = E/(1 - nu^2), r = nu; plane strain c = E(1 - nu)/((1 + nu)(1 - 2 nu)),
+    // r = nu/(1 - nu) (textbook D matrices, independent of the oracle's E', nu' substitution).
+    const double c = plane_strain ? E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) : E / (1 - nu * nu);
+    const double r = plane_strain ? nu / (1 - nu) : nu;
     for (double x : {0.0, 7.0, 30.0, 48.0})
         for (double y : {-6.0, -2.5, 0.0, 4.0}) {
             const auto g = timoshenko_goodier_displacement_gradient(b, x, y);
             const auto s = timoshenko_goodier_stress(b, x, y);
-            const double c = E / (1 - nu * nu);
             // Stresses are O(P L D / I) ~ 4e3 Pa; 1e-9 relative is round-off.
             const double scale = 1e-9 * b.load * b.length * b.depth / b.second_moment();
-            BOOST_TEST(std::abs(c * (g[0] + nu * g[3]) - s[0]) <= scale);
-            BOOST_TEST(std::abs(c * (g[3] + nu * g[0]) - s[1]) <= scale);
+            BOOST_TEST(std::abs(c * (g[0] + r * g[3]) - s[0]) <= scale);
+            BOOST_TEST(std::abs(c * (g[3] + r * g[0]) - s[1]) <= scale);
             BOOST_TEST(std::abs(G * (g[1] + g[2]) - s[2]) <= scale);
             // Gradient against central differences of the displacement (step 1e-4 m: the
             // field is cubic, so the truncation error 1e-8 |u'''| is far below the 1e-6 bound).
@@ -47,6 +55,15 @@ BOOST_AUTO_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibriu
                           4 * timoshenko_goodier_stress(b, b.length, 0)[2] +
                           timoshenko_goodier_stress(b, b.length, D / 2)[2]);
     BOOST_TEST(std::abs(shear * b.thickness - b.load) <= 1e-9 * b.load);
+}
+
+// Requirement: plane strain refuses nu = 0.5 (incompressible: D is singular), plane stress not.
+BOOST_AUTO_TEST_CASE(timoshenko_goodier_poisson_ratio_range_depends_on_the_plane_condition) {
+    CantileverBeam b;
+    b.poisson_ratio = 0.5;
+    BOOST_CHECK_NO_THROW(timoshenko_goodier_displacement(b, 1.0, 1.0));
+    b.plane_strain = true;
+    BOOST_CHECK_THROW(timoshenko_goodier_displacement(b, 1.0, 1.0), std::invalid_argument);
 }
 
 // Requirement: the T&G tip deflection exceeds Euler-Bernoulli by the shear term (4 + 5 nu) D^2/(8
