@@ -1,11 +1,14 @@
 // ============================================================================================
 // Case `cantilever-efg` — thesis §6.2-6.3 (element-free Galerkin), the standard EFG benchmark
 // --------------------------------------------------------------------------------------------
-// Experiment: a plane-stress cantilever 0 <= x <= L, -D/2 <= y <= D/2 of thickness t,
-//   discretised by nodes_x x nodes_y regular EFG nodes (MLS, linear basis, cubic-spline
+// Experiment: a cantilever 0 <= x <= L, -D/2 <= y <= D/2 in plane stress (thickness t) or
+//   plane strain, discretised by nodes_x x nodes_y EFG nodes (regular, or interior nodes moved
+//   at random by up to node_perturbation of the spacing; MLS, linear basis, cubic-spline
 //   weights on rectangular supports of half-width d_max times the node spacing), integrated
-//   with gauss_order^2 Gauss points per background cell, essential conditions by penalty
-//   alpha = penalty_factor * E per metre.
+//   with gauss_order^2 Gauss points per background cell, essential conditions at x = 0 by
+//   penalty alpha = penalty_factor * E per metre (thesis) or by Nitsche's method with
+//   beta = nitsche_factor * E / h (consistent: the error does not depend on beta above the
+//   coercivity threshold; below it the stiffness is indefinite and the run is refused).
 //
 //        y ^
 //          |######################################|  <- parabolic shear, total P (+y)
@@ -19,14 +22,17 @@
 //                     more along y than along x: the axial modes are skipped, as beam theory has
 //                     none).
 //   analysis=dynamic: the clamped beam released from rest in its static tip-load shape, free
-//                     vibration by Newmark (gamma, beta) with a factorisation reused every step;
+//                     vibration by Newmark (gamma, beta) with a factorisation reused every step,
+//                     optionally damped by C = int c Phi^T Phi t dOmega = (c / rho) M (eq. 6.24);
 //                     dt defaults to T1/40 and duration to 3 T1, with T1 = 2 pi / omega_1 of
 //                     Timoshenko beam theory (so run and oracle take the same dt).
 // Oracle: static — Timoshenko & Goodier (1970, §21) exact solution
 //   (oracles/cantilever_timoshenko); modal — Timoshenko beam theory with Cowper's kappa, and
 //   Euler-Bernoulli 1 + cos(bL) cosh(bL) = 0 (oracles/cantilever_frequencies); dynamic — the
 //   beam-theory first mode through the Newmark amplification matrix (period elongation and
-//   spectral radius at Omega = omega_1 dt, oracles/newmark_amplification).
+//   spectral radius at Omega = omega_1 dt and zeta_1 = c / (2 rho omega_1),
+//   oracles/newmark_amplification). Plane strain: the exact solution with E' = E/(1 - nu^2),
+//   nu' = nu/(1 - nu); beam theory with E' (a plate strip).
 // Compared: tip_deflection u_y(L, 0) [m]; displacement_l2_error, energy_norm_error,
 //   max_stress_error (relative, against the exact solution: kernel only); condition_number
 //   (worst moment matrix over the Gauss points: kernel only); frequency_1..3 [rad/s];
@@ -48,6 +54,7 @@
 // ============================================================================================
 #include "cantilever_efg_case.hpp"
 
+#include "cantilever_efg_model.hpp"
 #include "cantilever_efg_studies.hpp"
 
 #include "cantilever_frequencies.hpp"
@@ -107,11 +114,23 @@ Parameters cantilever_efg_parameters() {
                    "alpha / E: penalty alpha = penalty_factor * E [Pa/m] (thesis: 1e5)"),
             choice("basis", {"orthogonal", "moment"}, d.basis,
                    "MLS form: weighted orthogonal basis (thesis) or moment matrix"),
+            choice("plane", {"stress", "strain"}, d.plane,
+                   "plane stress (thickness t) or plane strain (nu < 0.5)"),
+            choice("enforcement", {"penalty", "nitsche"}, d.enforcement,
+                   "essential conditions at x = 0: penalty (thesis) or Nitsche (consistent)"),
+            number("nitsche_factor", "-", d.nitsche_factor, positive(),
+                   "Nitsche beta h / E (coercive above ~3; error flat from 10 to 1e3)"),
+            number("node_perturbation", "-", d.node_perturbation, Range{0.0, 0.5, true, false},
+                   "interior nodes moved at random by up to this fraction of the spacing"),
+            number("node_seed", "-", double(d.node_seed), Range{0.0, 4294967295.0, true, true},
+                   "seed of the node perturbation (an integer)"),
             choice("analysis", {"static", "modal", "dynamic"}, "static",
                    "static: Timoshenko beam; modal: frequencies; dynamic: Newmark free vibration"),
             number("newmark_gamma", "-", 0.5, positive(),
                    "Newmark gamma (unconditionally stable iff 2 beta >= gamma >= 1/2)"),
             number("newmark_beta", "-", 0.25, non_negative(), "Newmark beta (0: explicit)"),
+            number("damping_coefficient", "N s/m^4", 0.0, non_negative(),
+                   "dynamic: C = int c Phi^T Phi t dOmega = (c / rho) M (mass-proportional)"),
             number("dt", "s", std::nullopt, positive(),
                    "time step (default T1/40, T1 of Timoshenko beam theory)"),
             number("duration", "s", std::nullopt, positive(), "simulated time (default 3 T1)"),
@@ -127,7 +146,8 @@ struct CantileverSetup {
     CantileverEfgParameters beam;
     Analysis analysis = Analysis::static_solve;
     double gamma = 0.5, beta = 0.25;
-    double first_period = 0.0; ///< T1 = 2 pi / omega_1 of beam theory [s] (dynamic)
+    double damping_coefficient = 0.0; ///< c [N s/m^4]: C = (c / rho) M
+    double first_period = 0.0;        ///< T1 = 2 pi / omega_1 of beam theory [s] (dynamic)
     double dt = 0.0, duration = 0.0;
     long long steps = 0;
 };
@@ -164,12 +184,23 @@ CantileverSetup cantilever_setup(const Parameters& p) {
     b.d_max = p.number("d_max");
     b.penalty_factor = p.number("penalty_factor");
     b.basis = p.choice("basis");
+    b.plane = p.choice("plane");
+    if (b.plane == "strain" && !(b.poisson_ratio < 0.5))
+        p.reject("poisson_ratio", "(-1, 0.5) for plane=strain",
+                 "nu = 0.5 is incompressible: the plane-strain D matrix is singular");
+    b.enforcement = p.choice("enforcement");
+    b.nitsche_factor = p.number("nitsche_factor");
+    b.node_perturbation = p.number("node_perturbation");
+    const double seed = p.number("node_seed");
+    if (seed != std::floor(seed)) p.reject("node_seed", "the integers in [0, 4294967295]");
+    b.node_seed = unsigned(seed);
     const std::string& analysis = p.choice("analysis");
     s.analysis = analysis == "modal"     ? Analysis::modal
                  : analysis == "dynamic" ? Analysis::dynamic
                                          : Analysis::static_solve;
     s.gamma = p.number("newmark_gamma");
     s.beta = p.number("newmark_beta");
+    s.damping_coefficient = p.number("damping_coefficient");
     if (s.analysis == Analysis::static_solve) return s;
 
     const long long dofs = 2LL * b.nodes_x * b.nodes_y;
@@ -203,57 +234,20 @@ template <class F> auto with_usage_errors(const CantileverSetup& s, F&& f) {
                              " is too small for the " + std::to_string(s.beam.nodes_x) + " x " +
                              std::to_string(s.beam.nodes_y) + " grid: " + what);
         throw UsageError("cantilever-efg: " + what);
+    } catch (const std::runtime_error& e) {
+        // Nitsche below its coercivity threshold: K + K^N indefinite (the solver's pivot check).
+        const std::string what = e.what();
+        if (s.beam.enforcement == "nitsche" && what.find("positive definite") != std::string::npos)
+            throw UsageError("parameter nitsche_factor = " + format_number(s.beam.nitsche_factor) +
+                             " is below the coercivity threshold (K + K^N is indefinite; "
+                             "allowed: values above ~3, 100 by default)");
+        throw;
     }
 }
 
-/// The beam clamped at x = 0 (u = 0 by penalty on the whole edge) with consistent mass and
-/// the parabolic tip traction; the kernel objects of the modal and dynamic analyses.
-struct ClampedBeam {
-    explicit ClampedBeam(const CantileverEfgParameters& p)
-        : domain{0.0, p.length, -p.depth / 2.0, p.depth / 2.0},
-          nodes(efg::regular_node_grid(domain, p.nodes_x, p.nodes_y, p.d_max)),
-          mls(nodes, {p.basis == "moment" ? efg::MlsFormulation::moment_matrix
-                                          : efg::MlsFormulation::orthogonal_basis,
-                      efg::BasisCoordinates::shifted_scaled}),
-          pattern(nodes) {
-        const efg::Elasticity material{p.youngs_modulus, p.poisson_ratio, p.thickness,
-                                       efg::PlaneCondition::plane_stress};
-        cells = efg::cell_quadrature(domain, p.nodes_x - 1, p.nodes_y - 1, p.gauss_order);
-        const auto root = efg::segment_quadrature({0.0, domain.y_max}, {0.0, domain.y_min},
-                                                  p.nodes_y - 1, p.gauss_order);
-        const auto tip = efg::segment_quadrature({p.length, domain.y_min}, {p.length, domain.y_max},
-                                                 p.nodes_y - 1, p.gauss_order);
-        const double alpha = p.penalty_factor * p.youngs_modulus; // [Pa/m]
-        stiffness = efg::stiffness_matrix(mls, pattern, cells, efg::elasticity_matrix(material),
-                                          p.thickness) +
-                    efg::penalty_matrix(mls, pattern, root, alpha, {}, p.thickness);
-        mass = efg::mass_matrix(mls, pattern, cells, p.density, p.thickness);
-        const double I = p.thickness * std::pow(p.depth, 3) / 12.0, D = p.depth, P = p.load;
-        tip_force = efg::traction_force_vector(
-            mls, tip,
-            [&](const Eigen::Vector2d& x, const Eigen::Vector2d&) {
-                return Eigen::Vector2d(0.0, P / (2.0 * I) * (D * D / 4.0 - x.y() * x.y()));
-            },
-            p.thickness);
-    }
-    efg::Rectangle domain;
-    efg::NodeSet nodes;
-    efg::MlsApproximation mls;
-    efg::BlockPattern pattern;
-    std::vector<efg::QuadraturePoint> cells;
-    efg::SparseMatrix stiffness, mass;
-    Eigen::VectorXd tip_force;
-
-    double worst_condition() const {
-        double worst = 0.0;
-        efg::ShapeValues s;
-        for (const auto& g : cells) {
-            mls.evaluate(g.x, s);
-            worst = std::max(worst, s.condition_number);
-        }
-        return worst;
-    }
-};
+/// The beam clamped at x = 0 (u = 0 by the chosen enforcement on the whole edge) with
+/// consistent mass; its force vector is the parabolic tip traction.
+using efg_study::ClampedBeam;
 
 /// The outputs of the case, in one order for kernel and oracle (nullopt: not defined).
 struct CantileverOutputs {
@@ -285,13 +279,13 @@ struct BendingModes {
 };
 
 BendingModes bending_modes(const ClampedBeam& beam, double length) {
-    const int count = int(std::min<long long>(12, beam.stiffness.rows()));
-    const efg::ModalResult modes = efg::modal_analysis(beam.stiffness, beam.mass, count);
+    const int count = int(std::min<long long>(12, beam.model.stiffness.rows()));
+    const efg::ModalResult modes = efg::modal_analysis(beam.model.stiffness, beam.mass, count);
     BendingModes found;
     int m = 0;
     for (int i = 0; i < modes.angular_frequencies.size() && m < 3; ++i) {
         const Eigen::Vector2d tip =
-            efg::displacement_at(beam.mls, modes.mode_shapes.col(i), {length, 0.0});
+            efg::displacement_at(beam.model.mls, modes.mode_shapes.col(i), {length, 0.0});
         if (std::abs(tip.y()) <= std::abs(tip.x())) continue;
         if (m == 0) found.first_shape = modes.mode_shapes.col(i);
         found.frequencies[m++] = modes.angular_frequencies(i);
@@ -350,8 +344,8 @@ CaseResult run_kernel(const CantileverSetup& s) {
     } else {
         const auto beam =
             with_usage_errors(s, [&] { return std::make_unique<ClampedBeam>(s.beam); });
-        dofs = beam->stiffness.rows();
-        o.condition_number = beam->worst_condition();
+        dofs = beam->model.stiffness.rows();
+        o.condition_number = efg_study::worst_condition(beam->model);
         const BendingModes modes = bending_modes(*beam, s.beam.length);
         o.frequencies = modes.frequencies;
         Table series{"tip_deflection",
@@ -359,13 +353,20 @@ CaseResult run_kernel(const CantileverSetup& s) {
                      {}};
         if (s.analysis == Analysis::dynamic) {
             // Released from rest in the static shape under the tip load, then F = 0.
-            const Eigen::VectorXd u0 = efg::StaticSolver(beam->stiffness).solve(beam->tip_force);
+            const Eigen::VectorXd u0 =
+                efg::StaticSolver(beam->model.stiffness).solve(beam->model.force);
             const Eigen::VectorXd zero = Eigen::VectorXd::Zero(u0.size());
-            const efg::SparseMatrix no_damping;
-            efg::NewmarkIntegrator newmark(beam->mass, no_damping, beam->stiffness,
+            // C = int c Phi^T Phi t dOmega (eq. 6.24) = (c / rho) M: mass-proportional, so the
+            // modes stay uncoupled and mode 1 has zeta_1 = c / (2 rho omega_1).
+            const efg::SparseMatrix damping =
+                s.damping_coefficient > 0.0
+                    ? efg::damping_matrix(beam->model.mls, beam->model.pattern, beam->model.cells,
+                                          s.damping_coefficient, s.beam.thickness)
+                    : efg::SparseMatrix();
+            efg::NewmarkIntegrator newmark(beam->mass, damping, beam->model.stiffness,
                                            {s.gamma, s.beta, s.dt});
             newmark.initialise(u0, zero, zero);
-            const efg::ShapeValues tip = beam->mls.evaluate({s.beam.length, 0.0});
+            const efg::ShapeValues tip = beam->model.mls.evaluate({s.beam.length, 0.0});
             // q_1 = phi_1^T M U: the first bending mode's coordinate, free of the other modes
             // (phi M-orthonormal), so its period and decay are those the oracle predicts.
             if (modes.first_shape.size() == 0)
@@ -418,8 +419,7 @@ CaseResult run_oracle(const CantileverSetup& s) {
     const CantileverEfgParameters& b = s.beam;
     CaseResult r;
     if (s.analysis == Analysis::static_solve) {
-        const oracle::CantileverBeam beam{b.length,         b.depth,         b.thickness,
-                                          b.youngs_modulus, b.poisson_ratio, b.load};
+        const oracle::CantileverBeam beam = efg_study::oracle_beam(b);
         o.tip_deflection = oracle::timoshenko_goodier_displacement(beam, b.length, 0.0)[1];
         r = to_case_result("oracle", o);
         r.notes.push_back("Timoshenko & Goodier exact solution; the error norms and the "
@@ -430,8 +430,10 @@ CaseResult run_oracle(const CantileverSetup& s) {
             o.frequencies[k] = omega[k];
         if (s.analysis == Analysis::dynamic) {
             // Mode 1 of beam theory through the Newmark one-step map at Omega = omega_1 dt.
+            // Mass-proportional damping C = (c / rho) M: zeta_1 = c / (2 rho omega_1).
+            const double zeta = s.damping_coefficient / (2.0 * b.density * omega[0]);
             const oracle::NewmarkSpectrum n =
-                oracle::newmark_spectrum(s.gamma, s.beta, omega[0] * s.dt);
+                oracle::newmark_spectrum(s.gamma, s.beta, omega[0] * s.dt, zeta);
             o.period = s.first_period * (1.0 + n.period_elongation);
             o.amplitude_decay_per_period = std::pow(std::abs(n.principal_eigenvalue),
                                                     2.0 * std::numbers::pi / n.phase_per_step);

@@ -9,6 +9,7 @@
 #include "efg/assembly.hpp"
 #include "efg/field.hpp"
 #include "efg/material.hpp"
+#include "efg/nitsche.hpp"
 #include "efg/penalty.hpp"
 #include "efg/static_solver.hpp"
 
@@ -31,44 +32,71 @@ efg::MlsFormulation formulation_of(const std::string& basis) {
                                 "' is not one of orthogonal|moment");
 }
 
+efg::PlaneCondition plane_of(const std::string& plane) {
+    if (plane == "stress") return efg::PlaneCondition::plane_stress;
+    if (plane == "strain") return efg::PlaneCondition::plane_strain;
+    throw std::invalid_argument("cantilever-efg: plane = '" + plane +
+                                "' is not one of stress|strain");
+}
+
+efg::NodeSet beam_nodes(const efg::Rectangle& domain, const CantileverEfgParameters& p) {
+    if (p.node_perturbation == 0.0)
+        return efg::regular_node_grid(domain, p.nodes_x, p.nodes_y, p.d_max);
+    return efg::perturbed_node_grid(domain, p.nodes_x, p.nodes_y, p.d_max, p.node_perturbation,
+                                    p.node_seed);
+}
+
+void require_positive(const char* name, double value) {
+    if (!(value > 0.0) || !std::isfinite(value))
+        throw std::invalid_argument(std::string("cantilever-efg: ") + name + " = " +
+                                    fmt_digits(value) + " is outside the allowed range (0, inf)");
+}
+
 } // namespace
 
 BeamModel::BeamModel(const CantileverEfgParameters& p, bool exact_displacement_at_root)
     : parameters(p), domain{0.0, p.length, -p.depth / 2.0, p.depth / 2.0},
-      nodes(efg::regular_node_grid(domain, p.nodes_x, p.nodes_y, p.d_max)),
+      nodes(beam_nodes(domain, p)),
       mls(nodes, {formulation_of(p.basis), efg::BasisCoordinates::shifted_scaled}), pattern(nodes) {
-    material = {p.youngs_modulus, p.poisson_ratio, p.thickness, efg::PlaneCondition::plane_stress};
+    material = {p.youngs_modulus, p.poisson_ratio, p.thickness, plane_of(p.plane)};
     elasticity = efg::elasticity_matrix(material);
-    if (!(p.penalty_factor > 0.0))
-        throw std::invalid_argument(
-            "cantilever-efg: penalty_factor = " + fmt_digits(p.penalty_factor) +
-            " is outside the allowed range (0, inf)");
     cells = efg::cell_quadrature(domain, p.nodes_x - 1, p.nodes_y - 1, p.gauss_order);
     const Eigen::Vector2d root_a(0.0, domain.y_max), root_b(0.0, domain.y_min);
     root = efg::segment_quadrature(root_a, root_b, p.nodes_y - 1, p.gauss_order);
     const Eigen::Vector2d tip_a(p.length, domain.y_min), tip_b(p.length, domain.y_max);
     tip = efg::segment_quadrature(tip_a, tip_b, p.nodes_y - 1, p.gauss_order);
-    // alpha [Pa/m] = penalty_factor * E per metre (thesis: alpha = 1e5 E).
-    const double alpha = p.penalty_factor * p.youngs_modulus;
-    stiffness = efg::stiffness_matrix(mls, pattern, cells, elasticity, p.thickness) +
-                efg::penalty_matrix(mls, pattern, root, alpha, {}, p.thickness);
+    stiffness = efg::stiffness_matrix(mls, pattern, cells, elasticity, p.thickness);
     const oracle::CantileverBeam beam = oracle_beam(p);
+    const efg::VectorField root_displacement = [&](const Eigen::Vector2d& x) {
+        if (!exact_displacement_at_root) return Eigen::Vector2d(0.0, 0.0);
+        const auto u = oracle::timoshenko_goodier_displacement(beam, x.x(), x.y());
+        return Eigen::Vector2d(u[0], u[1]);
+    };
+    if (p.enforcement == "penalty") {
+        require_positive("penalty_factor", p.penalty_factor);
+        // alpha [Pa/m] = penalty_factor * E per metre (thesis: alpha = 1e5 E).
+        const double alpha = p.penalty_factor * p.youngs_modulus;
+        stiffness += efg::penalty_matrix(mls, pattern, root, alpha, {}, p.thickness);
+        force = efg::penalty_force_vector(mls, root, alpha, {}, root_displacement, p.thickness);
+    } else if (p.enforcement == "nitsche") {
+        require_positive("nitsche_factor", p.nitsche_factor);
+        const double h = std::min(p.length / (p.nodes_x - 1), p.depth / (p.nodes_y - 1));
+        const double beta = p.nitsche_factor * p.youngs_modulus / h; // [Pa/m]
+        stiffness += efg::nitsche_matrix(mls, pattern, root, elasticity, beta, {}, p.thickness);
+        force = efg::nitsche_force_vector(mls, root, elasticity, beta, {}, root_displacement,
+                                          p.thickness);
+    } else {
+        throw std::invalid_argument("cantilever-efg: enforcement = '" + p.enforcement +
+                                    "' is not one of penalty|nitsche");
+    }
     const double I = beam.second_moment(), D = p.depth, P = p.load;
     // The problem data: the parabolic end shear of the exact solution (integrates to P).
-    force = efg::traction_force_vector(
+    force += efg::traction_force_vector(
         mls, tip,
         [&](const Eigen::Vector2d& x, const Eigen::Vector2d&) {
             return Eigen::Vector2d(0.0, P / (2.0 * I) * (D * D / 4.0 - x.y() * x.y()));
         },
         p.thickness);
-    if (exact_displacement_at_root)
-        force += efg::penalty_force_vector(
-            mls, root, alpha, {},
-            [&](const Eigen::Vector2d& x) {
-                const auto u = oracle::timoshenko_goodier_displacement(beam, x.x(), x.y());
-                return Eigen::Vector2d(u[0], u[1]);
-            },
-            p.thickness);
 }
 
 // Relative L2 and energy-norm errors against the exact solution, integrated with 6 x 6 Gauss
@@ -175,7 +203,9 @@ CantileverEfgResult solve_timoshenko_cantilever(const CantileverEfgParameters& p
 oracle::BeamSection beam_section(const CantileverEfgParameters& p) {
     oracle::BeamSection s;
     s.length = p.length;
-    s.youngs_modulus = p.youngs_modulus;
+    // Plane strain: the beam bends as a plate strip, E' = E / (1 - nu^2) (G unchanged).
+    const double nu = p.poisson_ratio;
+    s.youngs_modulus = p.plane == "strain" ? p.youngs_modulus / (1.0 - nu * nu) : p.youngs_modulus;
     s.shear_modulus = p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio));
     s.density = p.density;
     s.area = p.depth * p.thickness;

@@ -33,11 +33,15 @@ inline std::string fmt_digits(double v, int precision = 4) {
 }
 
 inline oracle::CantileverBeam oracle_beam(const CantileverEfgParameters& p) {
-    return {p.length, p.depth, p.thickness, p.youngs_modulus, p.poisson_ratio, p.load};
+    return {p.length,        p.depth, p.thickness,        p.youngs_modulus,
+            p.poisson_ratio, p.load,  p.plane == "strain"};
 }
 
-/// The discretised beam: nodes, approximation, cells, stiffness with the x = 0 penalty,
-/// and the force vector. Not movable (the approximation points at the nodes).
+/// The discretised beam: nodes, approximation, cells, stiffness with the x = 0 conditions
+/// (penalty or Nitsche), and the force vector: the parabolic end shear, plus the exact
+/// displacements at x = 0 if `exact_displacement_at_root` (else u = 0 there: a clamp).
+/// Not movable (the approximation points at the nodes). Throws std::invalid_argument for
+/// bad parameters (one line naming the parameter).
 struct BeamModel {
     BeamModel(const CantileverEfgParameters& p, bool exact_displacement_at_root);
     CantileverEfgParameters parameters;

@@ -28,6 +28,13 @@ struct CantileverEfgParameters {
     double d_max = 2.0;               ///< support half-width / node spacing
     double penalty_factor = 1e5;      ///< alpha / E [1/m] (thesis: 1e5)
     std::string basis = "orthogonal"; ///< orthogonal | moment
+    std::string plane = "stress";     ///< stress (thickness t) | strain (eps_zz = 0)
+    /// How u = ubar is imposed on x = 0: penalty (thesis, alpha = penalty_factor E) or
+    /// nitsche (consistent, beta = nitsche_factor E / h, h the smaller node spacing).
+    std::string enforcement = "penalty";
+    double nitsche_factor = 100.0;  ///< beta h / E [-]; coercive above ~1..3 on these grids
+    double node_perturbation = 0.0; ///< interior nodes moved by up to this x spacing [-]
+    unsigned node_seed = 1;         ///< seed of the perturbation (reproducible layouts)
 };
 
 /// Outputs of one static solve, errors against the exact solution (relative norms).
@@ -42,8 +49,8 @@ struct CantileverEfgResult {
     long long dofs = 0;
 };
 
-/// Solves the static cantilever with exact-displacement penalty conditions at x = 0 and the
-/// parabolic traction at x = L. Throws std::invalid_argument for bad parameters.
+/// Solves the static cantilever with the exact displacements imposed at x = 0 (penalty or
+/// Nitsche) and the parabolic traction at x = L. Throws std::invalid_argument for bad parameters.
 CantileverEfgResult solve_timoshenko_cantilever(const CantileverEfgParameters& parameters);
 
 /// The beam-theory section of the cantilever (area, second moment, shear coefficient of a

@@ -1,6 +1,7 @@
 // EFG cantilever study `efg.cantilever.newmark`: free vibration of the thesis beam (§6.4.1)
 // released from its static tip-load shape; period error and amplitude decay of average
-// acceleration (1/2, 1/4) and of the thesis's (1.5, 0.8) against dt, and the energy drift.
+// acceleration (1/2, 1/4) and of the thesis's (1.5, 0.8) against dt, the energy drift, and
+// the decay of the damped beam (damping matrix C of eq. 6.24, mass-proportional).
 // Oracle: the Newmark amplification matrix (oracles/newmark_amplification) at
 // Omega = omega_1 dt, omega_1 the first frequency of the same EFG model.
 #include "cantilever_efg_model.hpp"
@@ -8,6 +9,7 @@
 
 #include "newmark_amplification.hpp"
 
+#include "efg/assembly.hpp"
 #include "efg/modal.hpp"
 #include "efg/newmark.hpp"
 #include "efg/static_solver.hpp"
@@ -25,6 +27,24 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
+namespace {
+
+// The modal coordinate of a Newmark run obeys q_{j+1} = c1 q_j - c2 q_{j-1} exactly (the 3x3
+// map has one zero eigenvalue); c1 = 2 Re(lambda), c2 = |lambda|^2 by least squares.
+std::complex<double> mode_eigenvalue(const std::vector<double>& q) {
+    Eigen::MatrixXd a(q.size() - 2, 2);
+    Eigen::VectorXd b(q.size() - 2);
+    for (std::size_t j = 1; j + 1 < q.size(); ++j) {
+        a(j - 1, 0) = q[j];
+        a(j - 1, 1) = -q[j - 1];
+        b(j - 1) = q[j + 1];
+    }
+    const Eigen::Vector2d c = a.colPivHouseholderQr().solve(b);
+    return 0.5 * (c(0) + std::sqrt(std::complex<double>(c(0) * c(0) - 4.0 * c(1))));
+}
+
+} // namespace
+
 Study cantilever_newmark_study(const StudyOptions& options) {
     const auto t0 = Clock::now();
     Study st;
@@ -39,7 +59,8 @@ Study cantilever_newmark_study(const StudyOptions& options) {
                     "to 1e-6 (phase and modulus); period-error order of (1/2, 1/4) in [1.9, 2.1] "
                     "and decrement order of (1.5, 0.8) in [0.9, 1.1] (leading terms Omega^2/12 "
                     "and (gamma - 1/2) Omega / 2 dominate for Omega <= 0.32); energy drift of "
-                    "(1/2, 1/4) below 1e-9";
+                    "(1/2, 1/4) below 1e-9; with mass-proportional damping (zeta_1 = 0.05) the "
+                    "same eigenvalue match and the decrement error of order 2 in [1.9, 2.1]";
     CantileverEfgParameters p = thesis_beam();
     p.nodes_x = 11;
     p.nodes_y = 3;
@@ -81,18 +102,7 @@ Study cantilever_newmark_study(const StudyOptions& options) {
             }
             const double per_step = seconds_since(t1) / (2 * n);
             const double e_end = integrator.kinetic_energy() + integrator.strain_energy();
-            // The modal coordinate obeys q_{j+1} = c1 q_j - c2 q_{j-1} exactly (the 3x3 map has
-            // one zero eigenvalue); c1 = 2 Re(lambda), c2 = |lambda|^2 by least squares.
-            Eigen::MatrixXd a(q.size() - 2, 2);
-            Eigen::VectorXd b(q.size() - 2);
-            for (std::size_t j = 1; j + 1 < q.size(); ++j) {
-                a(j - 1, 0) = q[j];
-                a(j - 1, 1) = -q[j - 1];
-                b(j - 1) = q[j + 1];
-            }
-            const Eigen::Vector2d c = a.colPivHouseholderQr().solve(b);
-            const std::complex<double> lambda =
-                0.5 * (c(0) + std::sqrt(std::complex<double>(c(0) * c(0) - 4.0 * c(1))));
+            const std::complex<double> lambda = mode_eigenvalue(q);
             const double phase = std::abs(std::arg(lambda)), radius = std::abs(lambda);
             const oracle::NewmarkSpectrum o = oracle::newmark_spectrum(gamma, beta, omega * dt);
             const double period_error = omega * dt / phase - 1.0;
@@ -135,6 +145,51 @@ Study cantilever_newmark_study(const StudyOptions& options) {
     st.check("average acceleration conserves the energy (drift < 1e-9)", drift_trapezoidal < 1e-9,
              "max |E/E0 - 1| = " + fmt_digits(drift_trapezoidal));
     st.check("(1.5, 0.8) dissipates energy", dissipates, "final energy below initial in every run");
+
+    // Damped: C = int c Phi^T Phi t dOmega (eq. 6.24) = (c / rho) M, mass-proportional, so
+    // q_1 stays uncoupled with zeta_1 = c / (2 rho omega_1) = 0.05; the exact decrement per
+    // undamped period T is 2 pi zeta, approached by (1/2, 1/4) at order 2 in dt.
+    const double zeta = 0.05;
+    const double c_damping = 2.0 * zeta * p.density * omega; // [N s/m^4]
+    const efg::SparseMatrix damping = efg::damping_matrix(beam.model.mls, beam.model.pattern,
+                                                          beam.model.cells, c_damping, p.thickness);
+    Table dt_table{"efg_cantilever_newmark_damped",
+                   {"steps_per_period", "dt [s]", "log_decrement", "log_decrement_oracle",
+                    "decrement_error", "wall_time_per_step [s]"},
+                   {}};
+    double worst_damped = 0.0;
+    for (int n : steps) {
+        const double dt = period / n;
+        efg::NewmarkIntegrator integrator(beam.mass, damping, k, {0.5, 0.25, dt});
+        integrator.initialise(u0, zero, zero);
+        std::vector<double> q{mphi.dot(u0)};
+        const auto t1 = Clock::now();
+        for (int s = 0; s < 2 * n; ++s) {
+            integrator.step(zero);
+            q.push_back(mphi.dot(integrator.displacement()));
+        }
+        const double per_step = seconds_since(t1) / (2 * n);
+        const std::complex<double> lambda = mode_eigenvalue(q);
+        const oracle::NewmarkSpectrum o = oracle::newmark_spectrum(0.5, 0.25, omega * dt, zeta);
+        worst_damped =
+            std::max({worst_damped, std::abs(std::abs(std::arg(lambda)) / o.phase_per_step - 1.0),
+                      std::abs(std::abs(lambda) - std::abs(o.principal_eigenvalue))});
+        const double decrement = -n * std::log(std::abs(lambda));
+        dt_table.add_row({(long long)n, dt, decrement,
+                          -n * std::log(std::abs(o.principal_eigenvalue)),
+                          std::abs(decrement - 2.0 * std::numbers::pi * zeta), per_step});
+    }
+    const double order_damped =
+        observed_order(dt_table.column("dt [s]"), dt_table.column("decrement_error"));
+    st.check("damped (zeta_1 = 0.05 by C = (c / rho) M): the kernel's mode-1 eigenvalue matches "
+             "the damped amplification matrix to 1e-6",
+             worst_damped < 1e-6,
+             "worst relative phase / modulus difference " + fmt_digits(worst_damped));
+    st.check("damped, (1/2, 1/4): the decrement tends to 2 pi zeta at order 2 (band [1.9, 2.1])",
+             order_damped >= 1.9 && order_damped <= 2.1,
+             "observed order " + fmt_digits(order_damped));
+    st.tables.push_back(dt_table);
+
     Figure f = log_log("efg_cantilever_newmark", "Newmark: period error and decrement vs dt",
                        "dt [s]", "error");
     f.curves.push_back(curve(t.name, "dt [s]", "period_error",

@@ -59,6 +59,37 @@ BOOST_AUTO_TEST_CASE(poisson_ratio_outside_the_plane_stress_range_is_refused) {
                    false);
 }
 
+// Requirement: plane strain takes poisson_ratio in (-1, 0.5): 0.5 makes its D singular.
+BOOST_AUTO_TEST_CASE(poisson_ratio_one_half_is_refused_in_plane_strain) {
+    expect_rejected("--set plane=strain --set poisson_ratio=0.5", "(-1, 0.5) for plane=strain");
+    expect_rejected("--set plane=membrane", "plane");
+    expect_success("run cantilever-efg --set plane=strain --set poisson_ratio=0.49 --set nodes_x=9 "
+                   "--set nodes_y=3",
+                   false);
+}
+
+// Requirement: the essential-condition method, Nitsche's stabilisation and the node layout
+// are checked; Nitsche below its coercivity threshold is detected (indefinite stiffness),
+// not solved.
+BOOST_AUTO_TEST_CASE(enforcement_and_node_layout_are_checked) {
+    expect_rejected("--set enforcement=lagrange", "enforcement");
+    expect_rejected("--set enforcement=nitsche --set nitsche_factor=0", "nitsche_factor");
+    expect_rejected("--set node_perturbation=0.5", "node_perturbation");
+    expect_rejected("--set node_perturbation=-0.1", "node_perturbation");
+    expect_rejected("--set node_seed=1.5", "node_seed");
+    expect_rejected("--set analysis=dynamic --set damping_coefficient=-1", "damping_coefficient");
+    const CliOutcome o =
+        run_demefg("run cantilever-efg --set enforcement=nitsche --set nitsche_factor=0.01");
+    BOOST_TEST_CONTEXT(o.stderr_text) {
+        BOOST_TEST(o.status == 2);
+        BOOST_TEST(line_count(o.stderr_text) == 1u);
+        BOOST_TEST(o.stderr_text.find("nitsche_factor = 0.01") != std::string::npos);
+        BOOST_TEST(!o.wrote_output);
+    }
+    expect_success("run cantilever-efg --set enforcement=nitsche --set node_perturbation=0.3",
+                   false);
+}
+
 // Requirement: fewer than 2 nodes along an axis, a fractional count or gauss_order < 1 is
 // refused.
 BOOST_AUTO_TEST_CASE(node_counts_and_quadrature_order_are_checked) {
@@ -104,5 +135,8 @@ BOOST_AUTO_TEST_CASE(each_analysis_runs_and_writes_its_result) {
         expect_success(c, false);
         expect_success(c + " --set analysis=modal", false);
         expect_success(c + " --set analysis=dynamic", std::string(command) == "run");
+        expect_success(c + " --set analysis=dynamic --set damping_coefficient=50 "
+                           "--set enforcement=nitsche",
+                       std::string(command) == "run");
     }
 }

@@ -1,6 +1,5 @@
 // Self-tests of the EFG oracles (label unit): limits and internal consistency, no kernel code.
 #define BOOST_TEST_MODULE efg_oracles
-#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include "cantilever_euler_bernoulli.hpp"
@@ -12,11 +11,8 @@
 
 using namespace demefg::oracle;
 
-// Requirement: the T&G stresses follow from the T&G displacements by Hooke's law (plane stress,
-// and plane strain with its own D matrix), satisfy equilibrium, and the end shear integrates
-// to P.
-BOOST_DATA_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibrium,
-                     boost::unit_test::data::make({false, true}), plane_strain) {
+namespace {
+void check_timoshenko_goodier(bool plane_strain) {
     CantileverBeam b; // L = 48, D = 12, E = 3e7, nu = 0.3, P = 1000
     b.plane_strain = plane_strain;
     const double E = b.youngs_modulus, nu = b.poisson_ratio, G = E / (2 * (1 + nu));
@@ -55,6 +51,17 @@ BOOST_DATA_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibriu
                           4 * timoshenko_goodier_stress(b, b.length, 0)[2] +
                           timoshenko_goodier_stress(b, b.length, D / 2)[2]);
     BOOST_TEST(std::abs(shear * b.thickness - b.load) <= 1e-9 * b.load);
+}
+} // namespace
+
+// Requirement: the T&G stresses follow from the T&G displacements by Hooke's law (plane stress,
+// and plane strain with its own D matrix), satisfy equilibrium, and the end shear integrates
+// to P.
+BOOST_AUTO_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibrium) {
+    for (bool plane_strain : {false, true})
+        BOOST_TEST_CONTEXT("plane_strain " << plane_strain) {
+            check_timoshenko_goodier(plane_strain);
+        }
 }
 
 // Requirement: plane strain refuses nu = 0.5 (incompressible: D is singular), plane stress not.

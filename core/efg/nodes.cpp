@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -138,6 +139,30 @@ NodeSet regular_node_grid(const Rectangle& domain, int nodes_x, int nodes_y, dou
     const std::size_t n = p.size();
     return NodeSet(std::move(p), std::vector<double>(n, d_max * cx),
                    std::vector<double>(n, d_max * cy));
+}
+
+NodeSet perturbed_node_grid(const Rectangle& domain, int nodes_x, int nodes_y, double d_max,
+                            double perturbation, unsigned seed) {
+    if (!(perturbation >= 0.0 && perturbation < 0.5))
+        reject("efg nodes: node_perturbation = " + number(perturbation) +
+               " is outside the allowed range [0, 0.5)");
+    const NodeSet grid = regular_node_grid(domain, nodes_x, nodes_y, d_max);
+    const double cx = domain.width() / (nodes_x - 1), cy = domain.height() / (nodes_y - 1);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> shift(-perturbation, perturbation);
+    std::vector<Eigen::Vector2d> p;
+    std::vector<double> sx, sy;
+    for (int node = 0; node < grid.size(); ++node) {
+        const int i = node % nodes_x, j = node / nodes_x;
+        Eigen::Vector2d x = grid.position(node);
+        const double dx = shift(rng), dy = shift(rng); // two draws per node, always
+        if (i > 0 && i < nodes_x - 1) x.x() += dx * cx;
+        if (j > 0 && j < nodes_y - 1) x.y() += dy * cy;
+        p.push_back(x);
+        sx.push_back(grid.support_x(node));
+        sy.push_back(grid.support_y(node));
+    }
+    return NodeSet(std::move(p), std::move(sx), std::move(sy));
 }
 
 } // namespace demefg::efg

@@ -62,4 +62,14 @@ class NodeSet {
 /// Throws std::invalid_argument for nodes_x or nodes_y < 2, d_max <= 0, a degenerate domain.
 NodeSet regular_node_grid(const Rectangle& domain, int nodes_x, int nodes_y, double d_max);
 
+/// The regular grid with every coordinate that is not on the boundary moved by a uniform
+/// random amount in [-perturbation, perturbation] times the spacing along its axis (nodes on
+/// an edge slide along it, corners stay), supports as in the regular grid. The irregular
+/// layout on which MLS error estimates are generic: a regular grid with symmetric weights
+/// superconverges (see the h-convergence study). Deterministic for a given seed and build.
+/// Throws std::invalid_argument as regular_node_grid, and for perturbation outside [0, 0.5)
+/// (nodes could cross or coincide).
+NodeSet perturbed_node_grid(const Rectangle& domain, int nodes_x, int nodes_y, double d_max,
+                            double perturbation, unsigned seed);
+
 } // namespace demefg::efg
