@@ -8,11 +8,14 @@
 //
 // Error model. MLS with a linear basis reproduces linear fields, so for a smooth solution
 // ||u - u^h||_L2 <= C h^2 and ||u - u^h||_E <= C h (upper bounds). On an IRREGULAR layout
-// these rates are what one observes. On a REGULAR grid with symmetric weights the MLS error
-// of a quadratic is, up to a ripple of period h, a constant offset (the weighted second
-// moment of the support), which carries no strain: the O(h) energy term has a small
-// coefficient and the pre-asymptotic rate is ~1.5 (faster with wider supports). The bands
-// are therefore asserted on perturbed layouts; the regular grid is held to the bounds only.
+// these rates are what one observes. On a REGULAR grid with d_max = 2 the cubic-spline
+// weights are cubic B-splines: in the interior MLS returns them unchanged and the error of a
+// quadratic, sum phi_I (x_I - x)^2 = h^2/3, is a constant offset that carries no strain
+// (verified in efg_shape_functions). The O(h) strain error then lives only in a boundary
+// layer ~d_max h wide, whose energy is O(h^2) * O(h): an energy-norm rate ~1.5 (and L2 ~3).
+// Wider supports (d_max 2.5, 3) ripple only slightly and behave alike; d_max 1.5 ripples
+// by ~0.1 h^2 and falls back towards 1. The bands are therefore asserted on perturbed
+// layouts; the regular grid is held to the bounds only.
 // Penalty conditions add an O(E / (alpha h)) inconsistency and, at the thesis's 1e5 E, an
 // over-constrained root (penalty study) — its rates are reported, not asserted.
 #include "cantilever_efg_model.hpp"

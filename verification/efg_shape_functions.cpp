@@ -9,6 +9,7 @@
 #include "efg/weight.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -231,4 +232,42 @@ BOOST_AUTO_TEST_CASE(shape_functions_lack_the_kronecker_delta_property) {
     // The own weight is the largest but others are positive too: phi_I(x_I) well below 1.
     BOOST_TEST(own < 0.9);
     BOOST_TEST(s.size() > 1);
+}
+
+// Requirement: with d_max = 2 on a regular grid the cubic-spline weight (eq. 6.5, r = |x -
+// x_I| / (2h)) is the cubic B-spline B(t) = 2/3 - t^2 + |t|^3/2, |t| = |x - x_I|/h <= 1 (and
+// (2 - |t|)^3/6 up to 2). Away from the boundary B-splines sum to one and reproduce linear
+// fields, so MLS returns them unchanged, and their second moment is the variance of four
+// uniform [-h/2, h/2] variables: sum phi_I (x_I - x)^2 = h^2/3 exactly, for every x. The MLS
+// error of a quadratic is then a constant offset that carries no strain (the regular-grid
+// superconvergence of the h-convergence study); with d_max = 1.5 the moment ripples.
+BOOST_AUTO_TEST_CASE(regular_grid_with_d_max_2_reproduces_the_b_spline_second_moment) {
+    const double h = 1.0; // node spacing [m] of an 11 x 11 grid on [0, 10]^2
+    const auto moment_range = [&](double d_max) {
+        const NodeSet nodes = regular_node_grid({0, 10, 0, 10}, 11, 11, d_max);
+        const MlsApproximation mls(nodes, orthogonal);
+        double lo = 1e9, hi = -1e9, slope = 0.0;
+        ShapeValues s;
+        for (int k = 0; k <= 100; ++k) { // one node period in the interior, 4 <= x <= 5
+            const Eigen::Vector2d x(4.0 + 0.01 * k * h, 5.3);
+            mls.evaluate(x, s);
+            double m2 = 0.0, dm2 = 0.0;
+            for (int a = 0; a < s.size(); ++a) {
+                const double d = nodes.position(s.nodes[a]).x() - x.x();
+                m2 += s.phi[a] * d * d;
+                dm2 += s.dphi_dx[a] * d * d; // d/dx of sum phi_I (x_I - x)^2 is this - 0
+            }
+            lo = std::min(lo, m2);
+            hi = std::max(hi, m2);
+            slope = std::max(slope, std::abs(dm2));
+        }
+        return std::array<double, 3>{lo, hi, slope};
+    };
+    const auto b_spline = moment_range(2.0);
+    // Sums of ~16 terms of size <= h^2 after a well-conditioned 3x3 solve: 1e-12 h^2.
+    BOOST_TEST(std::abs(b_spline[0] - h * h / 3) <= 1e-12);
+    BOOST_TEST(std::abs(b_spline[1] - h * h / 3) <= 1e-12);
+    BOOST_TEST(b_spline[2] <= 1e-11 * h);
+    const auto narrow = moment_range(1.5);
+    BOOST_TEST(narrow[1] - narrow[0] > 0.05 * h * h); // not a B-spline: the moment ripples
 }
