@@ -82,9 +82,6 @@ namespace demefg::cases {
 
 namespace {
 
-// The dense generalised eigensolver of efg::modal_analysis costs O(dofs^3): beyond this the
-// run takes minutes and the memory grows as dofs^2, so modal and dynamic runs stop here.
-constexpr long long dense_modal_dof_limit = 4000;
 // The dynamic run stores the tip series; more steps than this is a mistyped dt.
 constexpr long long max_time_steps = 1000000;
 
@@ -203,11 +200,6 @@ CantileverSetup cantilever_setup(const Parameters& p) {
     s.damping_coefficient = p.number("damping_coefficient");
     if (s.analysis == Analysis::static_solve) return s;
 
-    const long long dofs = 2LL * b.nodes_x * b.nodes_y;
-    if (dofs > dense_modal_dof_limit)
-        p.reject("nodes_x", "nodes_x * nodes_y <= " + std::to_string(dense_modal_dof_limit / 2),
-                 "analysis=" + analysis + " uses a dense eigensolver: " + std::to_string(dofs) +
-                     " dofs");
     if (s.analysis == Analysis::dynamic) {
         s.first_period = 2.0 * std::numbers::pi / beam_theory_frequencies(b, 1)[0];
         s.dt = p.optional_number("dt").value_or(s.first_period / 40.0);

@@ -43,7 +43,8 @@ Study cantilever_modal_study(const StudyOptions& options) {
             {"nodes_x", "nodes_y", "dofs", "mode", "omega_efg [rad/s]", "omega_timoshenko [rad/s]",
              "omega_euler_bernoulli [rad/s]", "efg_vs_timoshenko", "efg_vs_eb", "wall_time [s]"},
             {}};
-    std::vector<std::pair<int, int>> grids = {{11, 3}, {16, 4}, {21, 5}, {31, 7}, {41, 9}};
+    std::vector<std::pair<int, int>> grids = {{11, 3}, {16, 4},  {21, 5}, {31, 7},
+                                              {41, 9}, {61, 13}, {81, 17}};
     if (options.quick) grids.pop_back();
     std::vector<std::array<double, 3>> found;
     for (auto [nx, ny] : grids) {

@@ -3,6 +3,11 @@
 // 40,000-node static problem (400 x 100 nodes, 80,000 dofs) assembled and solved, (c) one
 // Newmark step with the effective matrix factored once (a back-substitution) against
 // refactoring it every step. Prints a table; asserts nothing about time.
+//
+// The kernel factors with CHOLMOD's supernodal LL^T (static_solver.hpp) and assembles the
+// domain integrals on OpenMP threads over fixed chunks of points (sparsity.hpp); (b') also
+// times Eigen's SimplicialLDLT on the same matrix, the solver used before. Threads: set
+// OMP_NUM_THREADS (assembly) and OPENBLAS_NUM_THREADS (factorisation) to compare.
 #define BOOST_TEST_MODULE bench_efg
 #include <boost/test/unit_test.hpp>
 
@@ -12,6 +17,7 @@
 #include "efg/material.hpp"
 #include "efg/newmark.hpp"
 #include "efg/penalty.hpp"
+#include "efg/static_solver.hpp"
 
 #include <Eigen/SparseCholesky>
 
@@ -96,13 +102,13 @@ std::pair<double, double> newmark_step_costs(const DynamicBeam& b, int steps) {
     const double factored_once = elapsed_seconds(t0) / steps;
 
     Eigen::VectorXd u = u0, v = zero;
-    Eigen::VectorXd a = Eigen::SimplicialLDLT<efg::SparseMatrix>(b.mass).solve(-(b.stiffness * u0));
+    Eigen::VectorXd a = efg::StaticSolver(b.mass).solve(-(b.stiffness * u0));
     t0 = Clock::now();
     for (int n = 0; n < steps; ++n) {
         const Eigen::VectorXd u_pred = u + dt * v + dt * dt * (0.5 - beta) * a;
         const Eigen::VectorXd v_pred = v + dt * (1.0 - gamma) * a;
         const efg::SparseMatrix effective = b.mass + (beta * dt * dt) * b.stiffness;
-        const Eigen::SimplicialLDLT<efg::SparseMatrix> factor(effective);
+        const efg::StaticSolver factor(effective);
         a = factor.solve(-(b.stiffness * u_pred));
         u = u_pred + beta * dt * dt * a;
         v = v_pred + gamma * dt * a;
@@ -139,23 +145,30 @@ BOOST_AUTO_TEST_CASE(efg_static_and_newmark_costs) {
               "assemble + solve, one run (target < 10 s)");
     std::printf("  (b) l2 error %.3g, energy error %.3g\n", r.displacement_l2_error,
                 r.energy_norm_error);
-    // (b') The same grid by phase: nodes and pattern, stiffness + penalty, LDL^T, one solve.
+    // (b') The same grid by phase: nodes and pattern, stiffness + penalty, the kernel's
+    // CHOLMOD LL^T, one solve; then Eigen's SimplicialLDLT (the former solver) for comparison.
     {
         const DynamicBeam beam(big, false);
-        auto t0 = Clock::now();
-        const Eigen::SimplicialLDLT<efg::SparseMatrix> factor(beam.stiffness);
-        const double factor_seconds = elapsed_seconds(t0);
-        const Eigen::VectorXd f = Eigen::VectorXd::Ones(beam.stiffness.rows());
-        t0 = Clock::now();
-        const Eigen::VectorXd u = factor.solve(f);
-        const double solve_seconds = elapsed_seconds(t0);
         const long long n = beam.stiffness.rows();
         print_row("(b') nodes, supports, pattern", n, beam.setup_seconds, "");
         print_row("(b') stiffness + penalty assembly", n, beam.stiffness_seconds,
                   ("nnz(K) = " + std::to_string(beam.stiffness.nonZeros())).c_str());
-        print_row("(b') sparse LDL^T factorisation (AMD)", n, factor_seconds, "");
-        print_row("(b') one back-substitution", n, solve_seconds,
+        const Eigen::VectorXd f = Eigen::VectorXd::Ones(n);
+        auto t0 = Clock::now();
+        const efg::StaticSolver solver(beam.stiffness);
+        print_row("(b') CHOLMOD supernodal LL^T (AMD): analyse + factor", n, elapsed_seconds(t0),
+                  "");
+        t0 = Clock::now();
+        const Eigen::VectorXd u = solver.solve(f);
+        print_row("(b') one back-substitution (CHOLMOD)", n, elapsed_seconds(t0),
                   u.allFinite() ? "" : "NOT FINITE");
+        t0 = Clock::now();
+        const Eigen::SimplicialLDLT<efg::SparseMatrix> ldlt(beam.stiffness);
+        print_row("(b') for comparison: Eigen SimplicialLDLT (AMD)", n, elapsed_seconds(t0),
+                  "the solver before CHOLMOD");
+        const Eigen::VectorXd u_ldlt = ldlt.solve(f);
+        std::printf("  (b') |u_cholmod - u_ldlt| / |u_ldlt| = %.3g\n",
+                    (u - u_ldlt).norm() / u_ldlt.norm());
     }
     BOOST_TEST(r.displacement_l2_error < 1e-2); // the big solve is a solve, not noise
 

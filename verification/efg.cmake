@@ -2,6 +2,10 @@
 # cantilever studies (verification, asserting each Study's checks), bad input (stress).
 demefg_add_test(efg_shape_functions SOURCES efg_shape_functions.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_nitsche SOURCES efg_nitsche.cpp LABELS unit LIBS demefg_core)
+# Parallel assembly must not depend on the thread count (the test sets it through OpenMP).
+demefg_add_test(efg_assembly_determinism SOURCES efg_assembly_determinism.cpp LABELS unit
+                LIBS demefg_core OpenMP::OpenMP_CXX)
+demefg_add_test(efg_modal_solvers SOURCES efg_modal_solvers.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_oracles SOURCES efg_oracles.cpp LABELS unit LIBS demefg_oracles)
 foreach(_t efg_static_studies efg_dynamic_studies)
   demefg_add_test(${_t} SOURCES ${_t}.cpp LABELS verification LIBS demefg_cases)

@@ -105,13 +105,12 @@ BOOST_AUTO_TEST_CASE(unsupported_choices_are_refused) {
     expect_rejected("--set basis=quadratic", "basis");
 }
 
-// Requirement: time step and duration must be positive; modal and dynamic runs stay within
-// the dense eigensolver's size.
+// Requirement: time step and duration must be positive, and not so small that the run would
+// take more than a million steps.
 BOOST_AUTO_TEST_CASE(time_stepping_and_modal_size_limits_are_refused) {
     expect_rejected("--set analysis=dynamic --set dt=0", "dt");
     expect_rejected("--set analysis=dynamic --set duration=-1", "duration");
     expect_rejected("--set analysis=dynamic --set dt=1e-9 --set duration=10", "dt");
-    expect_rejected("--set analysis=modal --set nodes_x=200 --set nodes_y=20", "nodes_x");
 }
 
 // Requirement: a support too small to invert the moment matrix is refused naming d_max and

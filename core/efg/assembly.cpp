@@ -17,16 +17,18 @@ void require_positive(const char* name, double value, const char* unit) {
 SparseMatrix scalar_mass(const MlsApproximation& approximation, const BlockPattern& pattern,
                          const std::vector<QuadraturePoint>& points, double density,
                          double thickness) {
-    BlockAssembler assembler(pattern);
-    ShapeValues s;
-    for (const QuadraturePoint& g : points) {
-        approximation.evaluate(g.x, s);
-        const double c = density * thickness * g.weight;
-        assembler.add_point(s, [&](int a, int b) {
-            return Eigen::Matrix2d((c * s.phi[a] * s.phi[b]) * Eigen::Matrix2d::Identity());
+    return assemble_in_chunks(
+        pattern, points.size(), [&](std::size_t first, std::size_t last, BlockAssembler& chunk) {
+            ShapeValues s;
+            for (std::size_t i = first; i < last; ++i) {
+                const QuadraturePoint& g = points[i];
+                approximation.evaluate(g.x, s);
+                const double c = density * thickness * g.weight;
+                chunk.add_point(s, [&](int a, int b) {
+                    return Eigen::Matrix2d((c * s.phi[a] * s.phi[b]) * Eigen::Matrix2d::Identity());
+                });
+            }
         });
-    }
-    return assembler.matrix();
 }
 } // namespace
 
@@ -34,28 +36,33 @@ SparseMatrix stiffness_matrix(const MlsApproximation& approximation, const Block
                               const std::vector<QuadraturePoint>& points,
                               const Eigen::Matrix3d& elasticity, double thickness) {
     require_positive("thickness", thickness, "m");
-    BlockAssembler assembler(pattern);
-    ShapeValues s;
-    std::vector<Eigen::Matrix<double, 3, 2>> db; // D B_J t w for the point's nodes
-    for (const QuadraturePoint& g : points) {
-        approximation.evaluate(g.x, s);
-        const int n = s.size();
-        db.resize(n);
-        for (int b = 0; b < n; ++b) {
-            Eigen::Matrix<double, 3, 2> B;
-            B << s.dphi_dx[b], 0.0, 0.0, s.dphi_dy[b], s.dphi_dy[b], s.dphi_dx[b];
-            db[b].noalias() = (thickness * g.weight) * elasticity * B;
-        }
-        assembler.add_point(s, [&](int a, int b) {
-            // B_a^T (D B_b t w), written out: B_a^T has rows [phi,x 0 phi,y], [0 phi,y phi,x].
-            const double ax = s.dphi_dx[a], ay = s.dphi_dy[a];
-            Eigen::Matrix2d k;
-            k.row(0) = ax * db[b].row(0) + ay * db[b].row(2);
-            k.row(1) = ay * db[b].row(1) + ax * db[b].row(2);
-            return k;
+    // The points are in cell order, so a chunk is a band of cells and its accumulator holds
+    // the pattern rows of the nodes in that band only (sparsity.hpp).
+    return assemble_in_chunks(
+        pattern, points.size(), [&](std::size_t first, std::size_t last, BlockAssembler& chunk) {
+            ShapeValues s;
+            std::vector<Eigen::Matrix<double, 3, 2>> db; // D B_J t w for the point's nodes
+            for (std::size_t i = first; i < last; ++i) {
+                const QuadraturePoint& g = points[i];
+                approximation.evaluate(g.x, s);
+                const int n = s.size();
+                db.resize(n);
+                for (int b = 0; b < n; ++b) {
+                    Eigen::Matrix<double, 3, 2> B;
+                    B << s.dphi_dx[b], 0.0, 0.0, s.dphi_dy[b], s.dphi_dy[b], s.dphi_dx[b];
+                    db[b].noalias() = (thickness * g.weight) * elasticity * B;
+                }
+                chunk.add_point(s, [&](int a, int b) {
+                    // B_a^T (D B_b t w), written out: B_a^T has rows [phi,x 0 phi,y],
+                    // [0 phi,y phi,x].
+                    const double ax = s.dphi_dx[a], ay = s.dphi_dy[a];
+                    Eigen::Matrix2d k;
+                    k.row(0) = ax * db[b].row(0) + ay * db[b].row(2);
+                    k.row(1) = ay * db[b].row(1) + ax * db[b].row(2);
+                    return k;
+                });
+            }
         });
-    }
-    return assembler.matrix();
 }
 
 SparseMatrix mass_matrix(const MlsApproximation& approximation, const BlockPattern& pattern,

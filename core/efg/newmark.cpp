@@ -25,10 +25,11 @@ NewmarkIntegrator::NewmarkIntegrator(const SparseMatrix& m, const SparseMatrix& 
     const double dt = p.time_step;
     SparseMatrix effective = m + (p.beta * dt * dt) * k;
     if (c.size() != 0) effective += (p.gamma * dt) * c;
-    effective_.compute(effective);
-    if (effective_.info() != Eigen::Success)
-        throw std::runtime_error("efg newmark: the effective matrix M + gamma dt C + beta dt^2 K "
-                                 "could not be factored");
+    // The same sparse Cholesky as the static solve: M is SPD and K, C are SPD or PSD, so the
+    // effective matrix is SPD for beta, gamma >= 0; a failure means bad M, C or K.
+    effective_ = std::make_unique<StaticSolver>(
+        effective, "efg newmark: the effective matrix M + gamma dt C + beta dt^2 K",
+        "are M, C and K symmetric positive (semi-)definite?");
     u_ = v_ = a_ = Eigen::VectorXd::Zero(n);
 }
 
@@ -42,10 +43,8 @@ void NewmarkIntegrator::initialise(const Eigen::VectorXd& u0, const Eigen::Vecto
     v_ = v0;
     rhs_ = f0 - (*stiffness_) * u0;
     if (damping_->size() != 0) rhs_ -= (*damping_) * v0;
-    Eigen::SimplicialLDLT<SparseMatrix> mass_factor(*mass_);
-    if (mass_factor.info() != Eigen::Success)
-        throw std::runtime_error("efg newmark: the mass matrix could not be factored");
-    a_ = mass_factor.solve(rhs_);
+    a_ = StaticSolver(*mass_, "efg newmark: the mass matrix M", "is the density positive?")
+             .solve(rhs_);
     time_ = 0.0;
 }
 
@@ -58,7 +57,7 @@ void NewmarkIntegrator::step(const Eigen::VectorXd& f) {
     v_pred_ = v_ + (dt * (1.0 - p_.gamma)) * a_;
     rhs_ = f - (*stiffness_) * u_pred_;
     if (damping_->size() != 0) rhs_ -= (*damping_) * v_pred_;
-    a_ = effective_.solve(rhs_);
+    a_ = effective_->solve(rhs_);
     u_ = u_pred_ + (p_.beta * dt * dt) * a_;
     v_ = v_pred_ + (p_.gamma * dt) * a_;
     time_ += dt;

@@ -11,8 +11,9 @@
 #pragma once
 
 #include "efg/sparsity.hpp"
+#include "efg/static_solver.hpp"
 
-#include <Eigen/SparseCholesky>
+#include <memory>
 
 namespace demefg::efg {
 
@@ -50,7 +51,7 @@ class NewmarkIntegrator {
     const SparseMatrix* damping_;
     const SparseMatrix* stiffness_;
     NewmarkParameters p_;
-    Eigen::SimplicialLDLT<SparseMatrix> effective_;
+    std::unique_ptr<StaticSolver> effective_; // CHOLMOD LL^T of M + gamma dt C + beta dt^2 K
     Eigen::VectorXd u_, v_, a_, u_pred_, v_pred_, rhs_;
     double time_ = 0.0;
 };
