@@ -6,6 +6,7 @@
 //   demefg bench [--filter REGEX]
 // Bad input: one line on stderr naming what is wrong and the allowed range, exit status 2,
 // nothing written.
+#include "bench_runner.hpp"
 #include "case_registry.hpp"
 #include "result_writer.hpp"
 
@@ -96,10 +97,7 @@ int main(int argc, char** argv) {
         if (command == "run") return run_case(args, false);
         if (command == "oracle") return run_case(args, true);
         if (command == "report") return report(args);
-        if (command == "bench") {
-            std::cout << "benchmarks are CTest programs: ctest -L bench (none registered yet)\n";
-            return 0;
-        }
+        if (command == "bench") return run_benchmarks(args);
         if (command == "--help" || command == "help") {
             std::cout << usage;
             return 0;

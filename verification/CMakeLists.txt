@@ -14,6 +14,9 @@ function(demefg_add_test name)
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
+  if("bench" IN_LIST T_LABELS)
+    set_property(GLOBAL APPEND PROPERTY DEMEFG_BENCHMARKS ${name}) # for `demefg bench`
+  endif()
 endfunction()
 
 # Further test programs are listed in the *.cmake files beside this one, one per kernel.

@@ -12,3 +12,4 @@ add_executable(bench_broad_phase ${_geo_dir}/bench_broad_phase.cpp)
 target_link_libraries(bench_broad_phase PRIVATE demefg_cases)
 add_test(NAME bench_broad_phase COMMAND bench_broad_phase)
 set_tests_properties(bench_broad_phase PROPERTIES LABELS bench TIMEOUT 600)
+set_property(GLOBAL APPEND PROPERTY DEMEFG_BENCHMARKS bench_broad_phase) # for `demefg bench`
