@@ -36,6 +36,17 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # hundred dofs: Spectra (header-only, Debian libspectra-dev), where the dense solver's O(n^3)
 # time and O(n^2) memory stop it (core/efg/modal.hpp).
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+# Their versions and the BLAS the system resolves, for the report's build table.
+file(STRINGS ${CHOLMOD_INCLUDE_DIR}/cholmod_core.h _cholmod_version
+     REGEX "#define CHOLMOD_(MAIN|SUB|SUBSUB)_VERSION")
+string(REGEX REPLACE "[^0-9;]" "" _cholmod_version "${_cholmod_version}")
+string(REPLACE ";" "." DEMEFG_CHOLMOD_VERSION "${_cholmod_version}")
+file(STRINGS ${SPECTRA_INCLUDE_DIR}/Spectra/Util/Version.h _spectra_version
+     REGEX "#define SPECTRA_(MAJOR|MINOR|PATCH)_VERSION")
+string(REGEX REPLACE "[^0-9;]" "" _spectra_version "${_spectra_version}")
+string(REPLACE ";" "." DEMEFG_SPECTRA_VERSION "${_spectra_version}")
+find_library(_blas_library NAMES blas)
+get_filename_component(DEMEFG_BLAS_LIBRARY "${_blas_library}" REALPATH)
 # Parallel assembly over fixed chunks of quadrature points (deterministic, sparsity.hpp).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 

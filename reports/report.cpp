@@ -149,6 +149,9 @@ bool write_report(const ReportOptions& options) {
        << "| Eigen, GSL, SUNDIALS | " << DEMEFG_EIGEN_VERSION << ", " << DEMEFG_GSL_VERSION << ", "
        << DEMEFG_SUNDIALS_VERSION << " |\n"
        << "| Boost, CGAL | " << DEMEFG_BOOST_VERSION << ", " << DEMEFG_CGAL_VERSION << " |\n"
+       << "| CHOLMOD, Spectra | " << DEMEFG_CHOLMOD_VERSION << ", " << DEMEFG_SPECTRA_VERSION
+       << " |\n"
+       << "| BLAS | `" << DEMEFG_BLAS_LIBRARY << "` |\n"
        << "| sweep | " << (options.quick ? "quick" : "full") << " |\n"
        << "| total study time | " << markdown_cell(total) << " s |\n"
        << "| verdict | " << (all_passed ? "all studies pass" : "**some studies fail**") << " |\n\n"

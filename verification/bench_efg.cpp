@@ -11,6 +11,7 @@
 #define BOOST_TEST_MODULE bench_efg
 #include <boost/test/unit_test.hpp>
 
+#include "cantilever_efg_model.hpp"
 #include "cantilever_efg_studies.hpp"
 
 #include "efg/assembly.hpp"
@@ -33,18 +34,11 @@ using namespace demefg::cases;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double elapsed_seconds(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+const auto elapsed_seconds = demefg::cases::seconds_since;
 
+// The thesis beam (§6.4.1) on nodes_x x nodes_y nodes.
 CantileverEfgParameters thesis_beam(int nodes_x, int nodes_y) {
-    CantileverEfgParameters p;
-    p.length = 1.0;
-    p.depth = 0.2;
-    p.thickness = 0.025;
-    p.youngs_modulus = 2.1e8;
-    p.density = 2000.0;
-    p.load = 100.0;
+    CantileverEfgParameters p = efg_study::thesis_beam();
     p.nodes_x = nodes_x;
     p.nodes_y = nodes_y;
     return p;

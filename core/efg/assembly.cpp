@@ -1,17 +1,16 @@
 #include "efg/assembly.hpp"
 
+#include "efg/argument_checks.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace demefg::efg {
 
 namespace {
-void require_positive(const char* name, double value, const char* unit) {
-    if (!(value > 0.0))
-        throw std::invalid_argument(std::string("efg assembly: ") + name + " = " +
-                                    std::to_string(value) +
-                                    " is outside the allowed range (0, inf) " + unit);
-}
+
+constexpr const char* routine = "efg assembly";
+using detail::require_positive;
 
 // int s Phi_I^T Phi_J t dOmega with a scalar density s: the block is s phi_I phi_J 1.
 SparseMatrix scalar_mass(const MlsApproximation& approximation, const BlockPattern& pattern,
@@ -35,7 +34,7 @@ SparseMatrix scalar_mass(const MlsApproximation& approximation, const BlockPatte
 SparseMatrix stiffness_matrix(const MlsApproximation& approximation, const BlockPattern& pattern,
                               const std::vector<QuadraturePoint>& points,
                               const Eigen::Matrix3d& elasticity, double thickness) {
-    require_positive("thickness", thickness, "m");
+    require_positive(routine, "thickness", thickness, "m");
     // The points are in cell order, so a chunk is a band of cells and its accumulator holds
     // the pattern rows of the nodes in that band only (sparsity.hpp).
     return assemble_in_chunks(
@@ -68,8 +67,8 @@ SparseMatrix stiffness_matrix(const MlsApproximation& approximation, const Block
 SparseMatrix mass_matrix(const MlsApproximation& approximation, const BlockPattern& pattern,
                          const std::vector<QuadraturePoint>& points, double density,
                          double thickness) {
-    require_positive("density", density, "kg/m^3");
-    require_positive("thickness", thickness, "m");
+    require_positive(routine, "density", density, "kg/m^3");
+    require_positive(routine, "thickness", thickness, "m");
     return scalar_mass(approximation, pattern, points, density, thickness);
 }
 
@@ -80,7 +79,7 @@ SparseMatrix damping_matrix(const MlsApproximation& approximation, const BlockPa
         throw std::invalid_argument(
             "efg assembly: damping_coefficient = " + std::to_string(damping_coefficient) +
             " is outside the allowed range [0, inf) N s/m^4");
-    require_positive("thickness", thickness, "m");
+    require_positive(routine, "thickness", thickness, "m");
     return scalar_mass(approximation, pattern, points, damping_coefficient, thickness);
 }
 

@@ -1,24 +1,16 @@
 #include "efg/nitsche.hpp"
 
+#include "efg/argument_checks.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace demefg::efg {
 
 namespace {
-void require_positive(const char* name, double value, const char* unit) {
-    if (!(value > 0.0))
-        throw std::invalid_argument(std::string("efg nitsche: ") + name + " = " +
-                                    std::to_string(value) +
-                                    " is outside the allowed range (0, inf) " + unit);
-}
 
-Eigen::Matrix2d selector(ConstrainedDirections d) {
-    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    S(0, 0) = d.x ? 1.0 : 0.0;
-    S(1, 1) = d.y ? 1.0 : 0.0;
-    return S;
-}
+constexpr const char* routine = "efg nitsche";
+using detail::require_positive;
 
 // The traction operators T_J = N D B_J [Pa m] of the point's nodes (t(u) = sum_J T_J u_J).
 void traction_operators(const ShapeValues& s, const Eigen::Matrix3d& D, const Eigen::Vector2d& n,
@@ -39,9 +31,9 @@ SparseMatrix nitsche_matrix(const MlsApproximation& approximation, const BlockPa
                             const std::vector<BoundaryPoint>& points,
                             const Eigen::Matrix3d& elasticity, double stabilisation,
                             ConstrainedDirections directions, double thickness) {
-    require_positive("stabilisation", stabilisation, "Pa/m");
-    require_positive("thickness", thickness, "m");
-    const Eigen::Matrix2d S = selector(directions);
+    require_positive(routine, "stabilisation", stabilisation, "Pa/m");
+    require_positive(routine, "thickness", thickness, "m");
+    const Eigen::Matrix2d S = selection_matrix(directions);
     BlockAssembler assembler(pattern);
     ShapeValues s;
     std::vector<Eigen::Matrix2d> T, ST; // T_J and S T_J
@@ -53,9 +45,8 @@ SparseMatrix nitsche_matrix(const MlsApproximation& approximation, const BlockPa
             ST[b].noalias() = S * T[b];
         const double c = thickness * g.weight;
         assembler.add_point(s, [&](int a, int b) {
-            return Eigen::Matrix2d(
-                c * (stabilisation * s.phi[a] * s.phi[b] * S - s.phi[a] * ST[b] -
-                     s.phi[b] * ST[a].transpose()));
+            return Eigen::Matrix2d(c * (stabilisation * s.phi[a] * s.phi[b] * S - s.phi[a] * ST[b] -
+                                        s.phi[b] * ST[a].transpose()));
         });
     }
     return assembler.matrix();
@@ -65,11 +56,10 @@ Eigen::VectorXd nitsche_force_vector(const MlsApproximation& approximation,
                                      const std::vector<BoundaryPoint>& points,
                                      const Eigen::Matrix3d& elasticity, double stabilisation,
                                      ConstrainedDirections directions,
-                                     const VectorField& prescribed_displacement,
-                                     double thickness) {
-    require_positive("stabilisation", stabilisation, "Pa/m");
-    require_positive("thickness", thickness, "m");
-    const Eigen::Matrix2d S = selector(directions);
+                                     const VectorField& prescribed_displacement, double thickness) {
+    require_positive(routine, "stabilisation", stabilisation, "Pa/m");
+    require_positive(routine, "thickness", thickness, "m");
+    const Eigen::Matrix2d S = selection_matrix(directions);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(2 * approximation.nodes().size());
     ShapeValues s;
     std::vector<Eigen::Matrix2d> T;

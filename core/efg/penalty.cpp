@@ -1,31 +1,24 @@
 #include "efg/penalty.hpp"
 
+#include "efg/argument_checks.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace demefg::efg {
 
 namespace {
-void require_positive(const char* name, double value, const char* unit) {
-    if (!(value > 0.0))
-        throw std::invalid_argument(std::string("efg penalty: ") + name + " = " +
-                                    std::to_string(value) +
-                                    " is outside the allowed range (0, inf) " + unit);
-}
-Eigen::Matrix2d selector(ConstrainedDirections d) {
-    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    S(0, 0) = d.x ? 1.0 : 0.0;
-    S(1, 1) = d.y ? 1.0 : 0.0;
-    return S;
-}
+
+constexpr const char* routine = "efg penalty";
+using detail::require_positive;
 } // namespace
 
 SparseMatrix penalty_matrix(const MlsApproximation& approximation, const BlockPattern& pattern,
                             const std::vector<BoundaryPoint>& points, double penalty,
                             ConstrainedDirections directions, double thickness) {
-    require_positive("penalty", penalty, "Pa/m");
-    require_positive("thickness", thickness, "m");
-    const Eigen::Matrix2d S = selector(directions);
+    require_positive(routine, "penalty", penalty, "Pa/m");
+    require_positive(routine, "thickness", thickness, "m");
+    const Eigen::Matrix2d S = selection_matrix(directions);
     BlockAssembler assembler(pattern);
     ShapeValues s;
     for (const BoundaryPoint& g : points) {
@@ -41,9 +34,9 @@ Eigen::VectorXd penalty_force_vector(const MlsApproximation& approximation,
                                      const std::vector<BoundaryPoint>& points, double penalty,
                                      ConstrainedDirections directions,
                                      const VectorField& prescribed_displacement, double thickness) {
-    require_positive("penalty", penalty, "Pa/m");
-    require_positive("thickness", thickness, "m");
-    const Eigen::Matrix2d S = selector(directions);
+    require_positive(routine, "penalty", penalty, "Pa/m");
+    require_positive(routine, "thickness", thickness, "m");
+    const Eigen::Matrix2d S = selection_matrix(directions);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(2 * approximation.nodes().size());
     ShapeValues s;
     for (const BoundaryPoint& g : points) {

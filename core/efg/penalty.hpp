@@ -20,6 +20,14 @@ struct ConstrainedDirections {
     bool y = true;
 };
 
+/// S = diag(s_x, s_y) with s = 1 for a constrained direction, 0 otherwise.
+inline Eigen::Matrix2d selection_matrix(ConstrainedDirections d) {
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    S(0, 0) = d.x ? 1.0 : 0.0;
+    S(1, 1) = d.y ? 1.0 : 0.0;
+    return S;
+}
+
 /// K^alpha [N/m] on the boundary points, penalty alpha [Pa/m] > 0, thickness t [m] > 0.
 SparseMatrix penalty_matrix(const MlsApproximation& approximation, const BlockPattern& pattern,
                             const std::vector<BoundaryPoint>& points, double penalty,
