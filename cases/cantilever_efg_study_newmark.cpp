@@ -60,7 +60,9 @@ Study cantilever_newmark_study(const StudyOptions& options) {
                     "and decrement order of (1.5, 0.8) in [0.9, 1.1] (leading terms Omega^2/12 "
                     "and (gamma - 1/2) Omega / 2 dominate for Omega <= 0.32); energy drift of "
                     "(1/2, 1/4) below 1e-9; with mass-proportional damping (zeta_1 = 0.05) the "
-                    "same eigenvalue match and the decrement error of order 2 in [1.9, 2.1]";
+                    "same eigenvalue match and the decrement error of order 2 in [1.9, 2.1]; "
+                    "under a suddenly applied tip load the same eigenvalue about the fixed point "
+                    "phi_1^T F / omega^2, and a peak of twice it within 5e-3";
     CantileverEfgParameters p = thesis_beam();
     p.nodes_x = 11;
     p.nodes_y = 3;
@@ -189,6 +191,58 @@ Study cantilever_newmark_study(const StudyOptions& options) {
              order_damped >= 1.9 && order_damped <= 2.1,
              "observed order " + fmt_digits(order_damped));
     st.tables.push_back(dt_table);
+
+    // Suddenly applied tip load F from rest (the forcing path of the integrator): mode 1's
+    // coordinate obeys q'' + omega^2 q = phi_1^T F, so q(t) = q_s (1 - cos omega t) with
+    // q_s = phi_1^T F / omega^2, and the Newmark map with a constant load has the fixed point
+    // q_s: q_n - q_s is the free-vibration sequence from -q_s, with the oracle's eigenvalue.
+    // The peak of q is 2 q_s (the dynamic amplification factor of a step load) up to the
+    // sampling and the period error.
+    Table step_table{"efg_cantilever_newmark_step_load",
+                     {"steps_per_period", "dt [s]", "q_static [kg^0.5 m]", "q_mean", "q_peak",
+                      "amplification", "eigenvalue_difference", "wall_time_per_step [s]"},
+                     {}};
+    double worst_step = 0.0, worst_amplification = 0.0;
+    const double q_static = modes.mode_shapes.col(0).dot(beam.model.force) / (omega * omega);
+    for (int n : {40, 160}) {
+        const double dt = period / n;
+        efg::NewmarkIntegrator integrator(beam.mass, no_damping, k, {0.5, 0.25, dt});
+        integrator.initialise(zero, zero, beam.model.force);
+        std::vector<double> q{0.0};
+        const auto t1 = Clock::now();
+        for (int s = 0; s < 4 * n; ++s) {
+            integrator.step(beam.model.force);
+            q.push_back(mphi.dot(integrator.displacement()));
+        }
+        const double per_step = seconds_since(t1) / (4 * n);
+        std::vector<double> shifted;   // q_n - q_s
+        double peak = 0.0, mean = 0.0; // peak of q / q_s (the mode's sign is arbitrary)
+        for (std::size_t j = 0; j < q.size(); ++j) {
+            shifted.push_back(q[j] - q_static);
+            peak = std::max(peak, q[j] / q_static);
+            if (j < q.size() - 1) mean += q[j] / double(q.size() - 1); // 4 whole periods
+        }
+        const std::complex<double> lambda = mode_eigenvalue(shifted);
+        const oracle::NewmarkSpectrum o = oracle::newmark_spectrum(0.5, 0.25, omega * dt);
+        const double difference =
+            std::max(std::abs(std::abs(std::arg(lambda)) / o.phase_per_step - 1.0),
+                     std::abs(std::abs(lambda) - std::abs(o.principal_eigenvalue)));
+        worst_step = std::max(worst_step, difference);
+        worst_amplification = std::max(worst_amplification, std::abs(peak - 2.0));
+        step_table.add_row(
+            {(long long)n, dt, q_static, mean, peak * q_static, peak, difference, per_step});
+    }
+    st.check("suddenly applied tip load: q_n - phi_1^T F / omega^2 follows the oracle's "
+             "free-vibration eigenvalue to 1e-6 (the load enters the integrator correctly)",
+             worst_step < 1e-6,
+             "worst relative phase / modulus difference " + fmt_digits(worst_step));
+    // Sampling a cosine peak with n steps per period misses it by <= 1 - cos(pi / n), about
+    // 3.1e-3 at n = 40 (the period error only moves where the peak falls); 2 within 5e-3.
+    st.check("suddenly applied tip load: the peak modal response is twice the static one "
+             "(dynamic amplification factor 2, within 5e-3)",
+             worst_amplification < 5e-3,
+             "worst |q_peak / q_s - 2| = " + fmt_digits(worst_amplification));
+    st.tables.push_back(step_table);
 
     Figure f = log_log("efg_cantilever_newmark", "Newmark: period error and decrement vs dt",
                        "dt [s]", "error");
