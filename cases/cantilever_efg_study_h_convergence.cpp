@@ -97,8 +97,11 @@ Study cantilever_h_convergence_study(const StudyOptions& options) {
         "in [1.7, 2.3] (L2) and [0.8, 1.2] (energy) around the theoretical 2 and 1, in plane "
         "stress and plane strain (the width allows for the pre-asymptotic coarse grids and "
         "for the layout changing with each grid). Regular grid: the error bounds only (order "
-        ">= 1.7 and >= 0.8), and faster energy convergence than on the perturbed layout (the "
-        "superconvergence explained in the source). Thesis penalty 1e5 E: reported. "
+        ">= 1.7 and >= 0.8), and faster energy convergence than on the perturbed layout: with "
+        "d_max = 2 the weights are cubic B-splines, the MLS error of a quadratic is the constant "
+        "h^2/3 away from the boundary (no strain), and the O(h) strain error is confined to a "
+        "boundary layer ~2h wide, so the energy error falls as ~h^1.5. Thesis penalty 1e5 E: "
+        "reported. "
         "Quadrature: 4 x 4 within 5 % of 8 x 8 in the energy error (the 2 x 2 row is reported)";
     Table t{"efg_cantilever_h_convergence",
             {"series", "nodes_x", "nodes_y", "h [m]", "dofs", "l2_error", "energy_error",
