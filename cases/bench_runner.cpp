@@ -7,8 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 #include <sstream>
+
+#include <regex.h> // POSIX extended regular expressions, as ctest -R takes
 
 namespace demefg::cases {
 
@@ -32,18 +33,17 @@ int run_benchmarks(const std::vector<std::string>& args) {
         else
             throw UsageError("unknown option '" + args[i] + "' (demefg bench [--filter REGEX])");
     }
-    std::regex pattern;
-    try {
-        pattern = std::regex(filter, std::regex::ECMAScript);
-    } catch (const std::regex_error& e) {
-        throw UsageError("option --filter = '" + filter + "' is not a valid regular expression");
-    }
+    regex_t pattern;
+    if (regcomp(&pattern, filter.c_str(), REG_EXTENDED | REG_NOSUB) != 0)
+        throw UsageError("option --filter = '" + filter +
+                         "' is not a valid (POSIX extended) regular expression");
     std::vector<const generated::Benchmark*> chosen;
     std::ostringstream names;
     for (const generated::Benchmark& b : generated::benchmarks) {
         names << " " << b.name;
-        if (std::regex_search(b.name, pattern)) chosen.push_back(&b);
+        if (regexec(&pattern, b.name, 0, nullptr, 0) == 0) chosen.push_back(&b);
     }
+    regfree(&pattern);
     if (chosen.empty())
         throw UsageError("option --filter = '" + filter +
                          "' matches no benchmark (one of:" + names.str() + ")");

@@ -1,7 +1,7 @@
 // `demefg bench [--filter REGEX]`: runs the benchmark programs (the CTest label `bench`,
-// never part of the test command) whose names match REGEX, one after the other, passing
-// their output through. The list and the programs' paths are written by CMake into
-// generated/benchmarks.hpp (build tree), so the runner needs no search.
+// never part of the test command) whose names match REGEX (POSIX extended, as ctest -R), one after
+// the other, passing their output through. The list and the programs' paths are written by CMake
+// into generated/benchmarks.hpp (build tree), so the runner needs no search.
 #pragma once
 
 #include <string>
