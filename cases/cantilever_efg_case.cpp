@@ -17,22 +17,23 @@
 //
 //   analysis=static:  the Timoshenko & Goodier beam: the exact displacements imposed at x = 0
 //                     and the parabolic end traction at x = L.
-//   analysis=modal:   the beam clamped at x = 0 (u = 0 by penalty on the whole edge), consistent
-//                     mass; the first three BENDING frequencies (modes whose tip centre moves
-//                     more along y than along x: the axial modes are skipped, as beam theory has
-//                     none).
+//   analysis=modal:   the beam clamped at x = 0 (u = 0 on the whole edge), consistent mass
+//                     plus tip_mass m Phi(x0)^T Phi(x0) at x0 = (L, 0); the first three BENDING
+//                     frequencies (modes whose tip centre moves more along y than along x: the
+//                     axial modes are skipped, as beam theory has none).
 //   analysis=dynamic: the clamped beam released from rest in its static tip-load shape, free
 //                     vibration by Newmark (gamma, beta) with a factorisation reused every step,
 //                     optionally damped by C = int c Phi^T Phi t dOmega = (c / rho) M (eq. 6.24);
 //                     dt defaults to T1/40 and duration to 3 T1, with T1 = 2 pi / omega_1 of
-//                     Timoshenko beam theory (so run and oracle take the same dt).
+//                     beam theory (so run and oracle take the same dt).
 // Oracle: static — Timoshenko & Goodier (1970, §21) exact solution
 //   (oracles/cantilever_timoshenko); modal — Timoshenko beam theory with Cowper's kappa, and
-//   Euler-Bernoulli 1 + cos(bL) cosh(bL) = 0 (oracles/cantilever_frequencies); dynamic — the
-//   beam-theory first mode through the Newmark amplification matrix (period elongation and
-//   spectral radius at Omega = omega_1 dt and zeta_1 = c / (2 rho omega_1),
-//   oracles/newmark_amplification). Plane strain: the exact solution with E' = E/(1 - nu^2),
-//   nu' = nu/(1 - nu); beam theory with E' (a plate strip).
+//   Euler-Bernoulli 1 + cos(bL) cosh(bL) = 0 (oracles/cantilever_frequencies); with a tip
+//   mass the Euler-Bernoulli tip-mass equation and Rayleigh's model
+//   (oracles/cantilever_tip_mass); dynamic — the beam-theory first mode through the Newmark
+//   amplification matrix (period elongation and spectral radius at Omega = omega_1 dt and
+//   zeta_1 = c / (2 rho omega_1), oracles/newmark_amplification). Plane strain: the exact
+//   solution with E' = E/(1 - nu^2), nu' = nu/(1 - nu); beam theory with E' (a plate strip).
 // Compared: tip_deflection u_y(L, 0) [m]; displacement_l2_error, energy_norm_error,
 //   max_stress_error (relative, against the exact solution: kernel only); condition_number
 //   (worst moment matrix over the Gauss points: kernel only); frequency_1..3 [rad/s];
@@ -59,6 +60,7 @@
 
 #include "cantilever_frequencies.hpp"
 #include "cantilever_timoshenko.hpp"
+#include "cantilever_tip_mass.hpp"
 #include "newmark_amplification.hpp"
 
 #include "efg/assembly.hpp"
@@ -126,6 +128,8 @@ Parameters cantilever_efg_parameters() {
             number("newmark_gamma", "-", 0.5, positive(),
                    "Newmark gamma (unconditionally stable iff 2 beta >= gamma >= 1/2)"),
             number("newmark_beta", "-", 0.25, non_negative(), "Newmark beta (0: explicit)"),
+            number("tip_mass", "kg", 0.0, non_negative(),
+                   "point mass at the tip (L, 0) (modal, dynamic; oracle: Euler-Bernoulli)"),
             number("damping_coefficient", "N s/m^4", 0.0, non_negative(),
                    "dynamic: C = int c Phi^T Phi t dOmega = (c / rho) M (mass-proportional)"),
             number("dt", "s", std::nullopt, positive(),
@@ -156,8 +160,11 @@ int integer_parameter(const Parameters& p, const std::string& name, const std::s
 }
 
 /// The first `count` bending frequencies of Timoshenko beam theory [rad/s]; Euler-Bernoulli
-/// where a deep beam has fewer than `count` below the Timoshenko cut-off frequency.
+/// where a deep beam has fewer than `count` below the Timoshenko cut-off frequency, and
+/// Euler-Bernoulli with a tip mass (DESIGN §9) when there is one.
 std::vector<double> beam_theory_frequencies(const CantileverEfgParameters& p, int count) {
+    if (p.tip_mass > 0.0)
+        return oracle::tip_mass_cantilever_frequencies(beam_section(p), p.tip_mass, count);
     try {
         return oracle::timoshenko_cantilever_frequencies(beam_section(p), count);
     } catch (const std::runtime_error&) {
@@ -198,6 +205,10 @@ CantileverSetup cantilever_setup(const Parameters& p) {
     s.gamma = p.number("newmark_gamma");
     s.beta = p.number("newmark_beta");
     s.damping_coefficient = p.number("damping_coefficient");
+    b.tip_mass = p.number("tip_mass");
+    if (b.tip_mass > 0.0 && s.damping_coefficient > 0.0)
+        p.reject("damping_coefficient", "0 when tip_mass > 0",
+                 "C = (c / rho) M is mass-proportional for the beam only, not for the tip mass");
     if (s.analysis == Analysis::static_solve) return s;
 
     if (s.analysis == Analysis::dynamic) {
@@ -431,12 +442,21 @@ CaseResult run_oracle(const CantileverSetup& s) {
                                                     2.0 * std::numbers::pi / n.phase_per_step);
         }
         r = to_case_result("oracle", o);
-        const auto eb = oracle::euler_bernoulli_cantilever_frequencies(beam_section(b), 3);
+        const auto eb =
+            oracle::tip_mass_cantilever_frequencies(beam_section(b), b.tip_mass, 3); // mu >= 0
         for (int k = 0; k < 3; ++k)
             r.output("euler_bernoulli_frequency_" + std::to_string(k + 1), eb[k]);
+        r.output("rayleigh_frequency",
+                 oracle::rayleigh_tip_mass_frequency(beam_section(b), b.tip_mass));
         if (s.analysis == Analysis::dynamic) r.output("time_step", s.dt);
-        r.notes.push_back("beam theory (Timoshenko, Cowper kappa) frequencies of the clamped "
-                          "beam; dynamic: its first mode under the Newmark amplification matrix");
+        r.notes.push_back(b.tip_mass > 0.0
+                              ? "Euler-Bernoulli frequencies of the clamped beam with its tip mass "
+                                "(no shear deformation or rotary inertia: a few per cent high for "
+                                "deep beams); dynamic: its first mode under the Newmark "
+                                "amplification matrix"
+                              : "beam theory (Timoshenko, Cowper kappa) frequencies of the clamped "
+                                "beam; dynamic: its first mode under the Newmark amplification "
+                                "matrix");
     }
     r.wall_seconds = seconds_since(t0);
     return r;

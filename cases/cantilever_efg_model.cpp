@@ -11,6 +11,7 @@
 #include "efg/material.hpp"
 #include "efg/nitsche.hpp"
 #include "efg/penalty.hpp"
+#include "efg/point_mass.hpp"
 #include "efg/static_solver.hpp"
 
 #include <algorithm>
@@ -153,6 +154,8 @@ CantileverEfgParameters thesis_beam() {
 
 ClampedBeam::ClampedBeam(const CantileverEfgParameters& p) : model(p, false) {
     mass = efg::mass_matrix(model.mls, model.pattern, model.cells, p.density, p.thickness);
+    if (p.tip_mass > 0.0)
+        mass += efg::point_mass_matrix(model.mls, model.pattern, {p.length, 0.0}, p.tip_mass);
 }
 
 Curve curve(std::string table, std::string x, std::string y, std::string title,

@@ -72,7 +72,8 @@ double worst_condition(const BeamModel& m);
 /// end shear P = 100 N, 20 x 4 nodes.
 CantileverEfgParameters thesis_beam();
 
-/// The thesis beam clamped at x = 0 (u = 0 by penalty on the whole edge), with mass.
+/// The beam clamped at x = 0 (u = 0 on the whole edge by the chosen enforcement), with the
+/// consistent mass and the tip mass at (L, 0) if any.
 struct ClampedBeam {
     explicit ClampedBeam(const CantileverEfgParameters& p);
     BeamModel model;

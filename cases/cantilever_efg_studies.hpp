@@ -35,6 +35,7 @@ struct CantileverEfgParameters {
     double nitsche_factor = 100.0;  ///< beta h / E [-]; coercive above ~1..3 on these grids
     double node_perturbation = 0.0; ///< interior nodes moved by up to this x spacing [-]
     unsigned node_seed = 1;         ///< seed of the perturbation (reproducible layouts)
+    double tip_mass = 0.0;          ///< point mass at (L, 0) [kg] (modal, dynamic)
 };
 
 /// Outputs of one static solve, errors against the exact solution (relative norms).

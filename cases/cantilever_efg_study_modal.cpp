@@ -1,11 +1,14 @@
 // EFG cantilever study `efg.cantilever.modal`: the first three bending frequencies of the
 // thesis beam (§6.4.1, clamped at x = 0, consistent mass) under refinement, against beam
-// theory. Oracles: Euler-Bernoulli 1 + cos(bL) cosh(bL) = 0 and the Timoshenko beam frequency
-// determinant with Cowper's kappa (oracles/cantilever_frequencies).
+// theory; and the first frequency of a slender beam with a tip mass. Oracles: Euler-Bernoulli
+// 1 + cos(bL) cosh(bL) = 0 and the Timoshenko beam frequency determinant with Cowper's kappa
+// (oracles/cantilever_frequencies); the Euler-Bernoulli tip-mass frequency equation and
+// Rayleigh's one-degree model (oracles/cantilever_tip_mass).
 #include "cantilever_efg_model.hpp"
 #include "cantilever_efg_studies.hpp"
 
 #include "cantilever_frequencies.hpp"
+#include "cantilever_tip_mass.hpp"
 
 #include "efg/field.hpp"
 #include "efg/modal.hpp"
@@ -30,11 +33,14 @@ Study cantilever_modal_study(const StudyOptions& options) {
                   "they compare with Euler-Bernoulli and Timoshenko beam theory?";
     st.oracle = "Euler-Bernoulli 1 + cos(bL) cosh(bL) = 0; Timoshenko beam frequency "
                 "determinant with Cowper's kappa (oracles/cantilever_frequencies)";
-    st.acceptance = "monotone decrease with refinement and shrinking distance to the finest grid; "
-                    "finest grid within 3 % of "
-                    "Timoshenko for modes 1-3 (2D plane stress vs a beam model at L/D = 5: the "
-                    "residual is model error, not discretisation); Euler-Bernoulli over-predicts "
-                    "by more than Timoshenko for every mode";
+    st.acceptance =
+        "monotone decrease with refinement and shrinking distance to the finest grid; "
+        "finest grid within 3 % of "
+        "Timoshenko for modes 1-3 (2D plane stress vs a beam model at L/D = 5: the "
+        "residual is model error, not discretisation); Euler-Bernoulli over-predicts "
+        "by more than Timoshenko for every mode. Tip mass (L/D = 20, mu = M / (rho A L) "
+        "= 0 ... 4): first frequency within 0.5 % of the Euler-Bernoulli tip-mass "
+        "equation, and its drop omega(mu) / omega(0) within 0.3 %";
     const CantileverEfgParameters base = thesis_beam();
     const oracle::BeamSection section = beam_section(base);
     const auto eb = oracle::euler_bernoulli_cantilever_frequencies(section, 3);
@@ -98,6 +104,61 @@ Study cantilever_modal_study(const StudyOptions& options) {
     st.check("Euler-Bernoulli is further from the 2D model than Timoshenko for every mode",
              eb_further, "EB omits shear and rotary inertia (L/D = 5)");
     st.tables.push_back(t);
+
+    // Tip mass M = mu rho A L at (L, 0), added to M as m Phi(x0)^T Phi(x0), on a slender beam
+    // (L/D = 20) where Euler-Bernoulli's missing shear and rotary inertia cost ~0.1 % in mode 1.
+    CantileverEfgParameters slender = base;
+    slender.depth = 0.05;
+    slender.nodes_x = 81;
+    slender.nodes_y = 5;
+    const oracle::BeamSection slender_section = beam_section(slender);
+    const double beam_mass = slender.density * slender_section.area * slender.length; // [kg]
+    Table tm{"efg_cantilever_tip_mass",
+             {"mass_ratio", "tip_mass [kg]", "omega_1_efg [rad/s]", "omega_1_euler_bernoulli",
+              "omega_1_rayleigh", "efg_vs_eb", "rayleigh_vs_eb", "drop_efg", "drop_eb",
+              "wall_time [s]"},
+             {}};
+    double worst_tip = 0.0, worst_drop = 0.0, omega0_efg = 0.0, omega0_eb = 0.0;
+    for (double mu : {0.0, 0.25, 1.0, 4.0}) {
+        const auto t1 = Clock::now();
+        CantileverEfgParameters p = slender;
+        p.tip_mass = mu * beam_mass;
+        const ClampedBeam beam(p);
+        const efg::ModalResult modes = efg::modal_analysis(beam.model.stiffness, beam.mass, 4);
+        double omega_efg = 0.0;
+        for (int i = 0; i < modes.angular_frequencies.size(); ++i) {
+            const Eigen::Vector2d tip =
+                efg::displacement_at(beam.model.mls, modes.mode_shapes.col(i), {p.length, 0.0});
+            if (std::abs(tip.y()) > std::abs(tip.x())) {
+                omega_efg = modes.angular_frequencies(i);
+                break;
+            }
+        }
+        const double wall = seconds_since(t1);
+        const double omega_eb =
+            oracle::tip_mass_cantilever_frequencies(slender_section, p.tip_mass, 1)[0];
+        const double omega_r = oracle::rayleigh_tip_mass_frequency(slender_section, p.tip_mass);
+        if (mu == 0.0) {
+            omega0_efg = omega_efg;
+            omega0_eb = omega_eb;
+        }
+        const double drop_efg = omega_efg / omega0_efg, drop_eb = omega_eb / omega0_eb;
+        worst_tip = std::max(worst_tip, std::abs(omega_efg / omega_eb - 1.0));
+        worst_drop = std::max(worst_drop, std::abs(drop_efg / drop_eb - 1.0));
+        tm.add_row({mu, p.tip_mass, omega_efg, omega_eb, omega_r, omega_efg / omega_eb - 1.0,
+                    omega_r / omega_eb - 1.0, drop_efg, drop_eb, wall});
+    }
+    // Euler-Bernoulli omits shear and rotary inertia: for mode 1 of a bare cantilever the
+    // frequency falls by ~(b_1 L)^2 (I / (A L^2)) (1 + E / (kappa G)) / 2 = 0.15 % at L/D = 20;
+    // the 81 x 5 discretisation adds a few 0.1 % (the rows above): 0.5 % bounds both.
+    st.check("with a tip mass (mu = 0 ... 4, L/D = 20) the first EFG frequency is within 0.5 % "
+             "of the Euler-Bernoulli tip-mass frequency equation",
+             worst_tip < 0.005, "worst |omega_efg / omega_eb - 1| = " + fmt_digits(worst_tip));
+    // The frequency drop omega(mu) / omega(0) cancels most of both errors.
+    st.check("the frequency drop omega(mu) / omega(0) caused by the tip mass matches Euler-"
+             "Bernoulli within 0.3 %",
+             worst_drop < 0.003, "worst relative difference " + fmt_digits(worst_drop));
+    st.tables.push_back(tm);
     st.wall_seconds = seconds_since(t0);
     return st;
 }

@@ -1,17 +1,22 @@
 // EFG cantilever study `efg.cantilever.newmark`: free vibration of the thesis beam (§6.4.1)
 // released from its static tip-load shape; period error and amplitude decay of average
 // acceleration (1/2, 1/4) and of the thesis's (1.5, 0.8) against dt, the energy drift, and
-// the decay of the damped beam (damping matrix C of eq. 6.24, mass-proportional).
+// the decay of the damped beam (damping matrix C of eq. 6.24, mass-proportional), and the
+// response to a suddenly applied tip load (modal fixed point; a slender beam with a tip mass
+// against the Euler-Bernoulli modal superposition of oracles/cantilever_tip_mass).
 // Oracle: the Newmark amplification matrix (oracles/newmark_amplification) at
 // Omega = omega_1 dt, omega_1 the first frequency of the same EFG model.
 #include "cantilever_efg_model.hpp"
 #include "cantilever_efg_studies.hpp"
 
+#include "cantilever_tip_mass.hpp"
 #include "newmark_amplification.hpp"
 
 #include "efg/assembly.hpp"
+#include "efg/field.hpp"
 #include "efg/modal.hpp"
 #include "efg/newmark.hpp"
+#include "efg/point_load.hpp"
 #include "efg/static_solver.hpp"
 
 #include <algorithm>
@@ -55,14 +60,17 @@ Study cantilever_newmark_study(const StudyOptions& options) {
                   "conserved by the average-acceleration rule?";
     st.oracle = "Newmark amplification matrix (oracles/newmark_amplification), Omega = omega_1 dt "
                 "with omega_1 the first frequency of the same EFG model";
-    st.acceptance = "mode-1 eigenvalue recovered from the kernel's response equals the oracle's "
-                    "to 1e-6 (phase and modulus); period-error order of (1/2, 1/4) in [1.9, 2.1] "
-                    "and decrement order of (1.5, 0.8) in [0.9, 1.1] (leading terms Omega^2/12 "
-                    "and (gamma - 1/2) Omega / 2 dominate for Omega <= 0.32); energy drift of "
-                    "(1/2, 1/4) below 1e-9; with mass-proportional damping (zeta_1 = 0.05) the "
-                    "same eigenvalue match and the decrement error of order 2 in [1.9, 2.1]; "
-                    "under a suddenly applied tip load the same eigenvalue about the fixed point "
-                    "phi_1^T F / omega^2, and a peak of twice it within 5e-3";
+    st.acceptance =
+        "mode-1 eigenvalue recovered from the kernel's response equals the oracle's "
+        "to 1e-6 (phase and modulus); period-error order of (1/2, 1/4) in [1.9, 2.1] "
+        "and decrement order of (1.5, 0.8) in [0.9, 1.1] (leading terms Omega^2/12 "
+        "and (gamma - 1/2) Omega / 2 dominate for Omega <= 0.32); energy drift of "
+        "(1/2, 1/4) below 1e-9; with mass-proportional damping (zeta_1 = 0.05) the "
+        "same eigenvalue match and the decrement error of order 2 in [1.9, 2.1]; "
+        "under a suddenly applied tip load the same eigenvalue about the fixed point "
+        "phi_1^T F / omega^2, and a peak of twice it within 5e-3; a slender beam with a "
+        "tip mass under a suddenly applied point load within 2 % of the Euler-"
+        "Bernoulli modal superposition over two periods";
     CantileverEfgParameters p = thesis_beam();
     p.nodes_x = 11;
     p.nodes_y = 3;
@@ -243,6 +251,55 @@ Study cantilever_newmark_study(const StudyOptions& options) {
              worst_amplification < 5e-3,
              "worst |q_peak / q_s - 2| = " + fmt_digits(worst_amplification));
     st.tables.push_back(step_table);
+
+    // The whole response, not one mode: a slender beam (L/D = 20) with a tip mass M = rho A L
+    // under a suddenly applied point load P at (L, 0) (Phi(x0)^T P), against the Euler-
+    // Bernoulli modal superposition (20 modes, oracles/cantilever_tip_mass) over two periods.
+    CantileverEfgParameters slender = thesis_beam();
+    slender.depth = 0.05;
+    slender.nodes_x = 81;
+    slender.nodes_y = 5;
+    const oracle::BeamSection section = beam_section(slender);
+    slender.tip_mass = slender.density * section.area * slender.length; // mu = 1
+    const ClampedBeam tip_beam(slender);
+    const double load = 1.0; // [N]
+    const Eigen::VectorXd point_force =
+        efg::point_load_vector(tip_beam.model.mls, {slender.length, 0.0}, {0.0, load});
+    const double omega_tip =
+        oracle::tip_mass_cantilever_frequencies(section, slender.tip_mass, 1)[0];
+    const double period_tip = 2.0 * std::numbers::pi / omega_tip;
+    const double static_eb =
+        load * std::pow(slender.length, 3) / (3.0 * slender.youngs_modulus * section.second_moment);
+    Table history{"efg_cantilever_step_response",
+                  {"time [s]", "tip_efg [m]", "tip_euler_bernoulli [m]", "difference / static"},
+                  {}};
+    const int per_period = 200;
+    efg::NewmarkIntegrator tip_integrator(tip_beam.mass, no_damping, tip_beam.model.stiffness,
+                                          {0.5, 0.25, period_tip / per_period});
+    const Eigen::VectorXd tip_zero = Eigen::VectorXd::Zero(point_force.size());
+    tip_integrator.initialise(tip_zero, tip_zero, point_force);
+    const efg::ShapeValues tip_shape = tip_beam.model.mls.evaluate({slender.length, 0.0});
+    double worst_history = 0.0;
+    for (int j = 1; j <= 2 * per_period; ++j) {
+        tip_integrator.step(point_force);
+        const double t = tip_integrator.time();
+        const double w_efg = efg::displacement(tip_shape, tip_integrator.displacement()).y();
+        const double w_eb = oracle::tip_mass_step_response(section, slender.tip_mass, load, t, 20);
+        worst_history = std::max(worst_history, std::abs(w_efg - w_eb) / static_eb);
+        if (j % 10 == 0) history.add_row({t, w_efg, w_eb, (w_efg - w_eb) / static_eb});
+    }
+    // Euler-Bernoulli omits the shear flexibility 3 E I / (kappa G A L^2) = 0.19 % of the
+    // bending flexibility at L/D = 20 (E / (kappa G) = 3.1), so its mode 1 (mostly the tip
+    // mass on the beam's spring) is ~0.1 % fast: after two periods the phase drifts by
+    // 4 pi * 0.001 = 0.013 rad, 1.3 % of the static deflection in the difference, plus the
+    // static shear deflection (0.2 %) and the Newmark period error (Omega^2 / 12 = 8e-5 at 200
+    // steps per period): 2 % bounds them.
+    st.check("suddenly applied point load on the slender beam with a tip mass (mu = 1): the EFG "
+             "tip history follows the Euler-Bernoulli modal superposition within 2 % of the "
+             "static deflection over two periods",
+             worst_history < 0.02,
+             "worst |w_efg - w_eb| / w_static = " + fmt_digits(worst_history));
+    st.tables.push_back(history);
 
     Figure f = log_log("efg_cantilever_newmark", "Newmark: period error and decrement vs dt",
                        "dt [s]", "error");

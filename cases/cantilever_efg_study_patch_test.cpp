@@ -1,7 +1,8 @@
 // EFG study `efg.patch_test`: is a linear displacement field reproduced, how closely, and
 // why not exactly (Gauss quadrature of the rational MLS functions, the variationally
 // inconsistent penalty)? Thesis: the 4 x 4 Gauss rule of §6.2-6.3 and the penalty
-// alpha = 1e5 E; Nitsche's method beside it. Oracle: the linear field u = a + B x itself (constant stress, no body force).
+// alpha = 1e5 E; Nitsche's method beside it. Oracle: the linear field u = a + B x itself (constant
+// stress, no body force).
 #include "cantilever_efg_model.hpp"
 #include "cantilever_efg_studies.hpp"
 

@@ -17,8 +17,8 @@ void validate(const CantileverBeam& b) {
     positive("depth", b.depth);
     positive("thickness", b.thickness);
     positive("youngs_modulus", b.youngs_modulus);
-    const bool admissible = b.poisson_ratio > -1.0 &&
-                            (b.plane_strain ? b.poisson_ratio < 0.5 : b.poisson_ratio <= 0.5);
+    const bool admissible =
+        b.poisson_ratio > -1.0 && (b.plane_strain ? b.poisson_ratio < 0.5 : b.poisson_ratio <= 0.5);
     if (!admissible) {
         std::ostringstream m;
         m << "cantilever oracle: poisson_ratio = " << b.poisson_ratio

@@ -7,6 +7,7 @@ demefg_add_test(efg_assembly_determinism SOURCES efg_assembly_determinism.cpp LA
                 LIBS demefg_core OpenMP::OpenMP_CXX)
 demefg_add_test(efg_modal_solvers SOURCES efg_modal_solvers.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_load_vectors SOURCES efg_load_vectors.cpp LABELS unit LIBS demefg_core)
+demefg_add_test(efg_tip_mass_oracle SOURCES efg_tip_mass_oracle.cpp LABELS unit LIBS demefg_oracles)
 demefg_add_test(efg_oracles SOURCES efg_oracles.cpp LABELS unit LIBS demefg_oracles)
 foreach(_t efg_static_studies efg_dynamic_studies)
   demefg_add_test(${_t} SOURCES ${_t}.cpp LABELS verification LIBS demefg_cases)

@@ -78,6 +78,9 @@ BOOST_AUTO_TEST_CASE(enforcement_and_node_layout_are_checked) {
     expect_rejected("--set node_perturbation=-0.1", "node_perturbation");
     expect_rejected("--set node_seed=1.5", "node_seed");
     expect_rejected("--set analysis=dynamic --set damping_coefficient=-1", "damping_coefficient");
+    expect_rejected("--set analysis=modal --set tip_mass=-2", "tip_mass");
+    expect_rejected("--set analysis=dynamic --set tip_mass=2 --set damping_coefficient=10",
+                    "damping_coefficient");
     const CliOutcome o =
         run_demefg("run cantilever-efg --set enforcement=nitsche --set nitsche_factor=0.01");
     BOOST_TEST_CONTEXT(o.stderr_text) {
@@ -136,6 +139,9 @@ BOOST_AUTO_TEST_CASE(each_analysis_runs_and_writes_its_result) {
         expect_success(c + " --set analysis=dynamic", std::string(command) == "run");
         expect_success(c + " --set analysis=dynamic --set damping_coefficient=50 "
                            "--set enforcement=nitsche",
+                       std::string(command) == "run");
+        expect_success(c + " --set analysis=modal --set tip_mass=500", false);
+        expect_success(c + " --set analysis=dynamic --set tip_mass=500",
                        std::string(command) == "run");
     }
 }

@@ -1,4 +1,5 @@
-// EFG load vectors (core/efg/assembly.hpp), label unit: the body-force and traction vectors
+// EFG load vectors (core/efg/assembly.hpp) and the point-mass matrix (point_mass.hpp), label
+// unit: the body-force and traction vectors
 // act on nodal parameters, yet their resultant and moment are those of the applied load,
 // exactly: partition of unity (sum_I phi_I = 1) and linear reproduction (sum_I phi_I x_I = x)
 // turn the nodal sums into quadrature sums of the load, and Gauss rules integrate the load's
@@ -7,9 +8,13 @@
 #include <boost/test/unit_test.hpp>
 
 #include "efg/assembly.hpp"
+#include "efg/point_mass.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 using namespace demefg::efg;
@@ -93,4 +98,34 @@ BOOST_AUTO_TEST_CASE(traction_vector_has_the_resultant_and_moment_of_the_load) {
     BOOST_TEST(std::abs(r.force.x()) <= 1e-12 * expected);
     BOOST_TEST(std::abs(r.force.y() - expected) <= 1e-12 * expected);
     BOOST_TEST(std::abs(r.moment - 2.0 * expected) <= 1e-12 * expected);
+}
+
+// Requirement: a point mass m at x0 moving with a rigid translation v (all nodal parameters
+// v: u^h = v everywhere by partition of unity) has momentum m v and kinetic energy m |v|^2 / 2,
+// exactly; the matrix is symmetric and positive semi-definite of rank 2 (it sees one point).
+BOOST_AUTO_TEST_CASE(point_mass_matrix_carries_the_mass_at_its_point) {
+    const NodeSet nodes = load_nodes();
+    const MlsApproximation mls(nodes);
+    const BlockPattern pattern(nodes);
+    const double m = 12.5;            // [kg]
+    const Eigen::Vector2d v(0.3, -2); // [m/s]
+    const SparseMatrix mp = point_mass_matrix(mls, pattern, {1.37, 0.61}, m);
+    Eigen::VectorXd u(2 * nodes.size());
+    for (int i = 0; i < nodes.size(); ++i)
+        u.segment<2>(2 * i) = v;
+    const Eigen::VectorXd p = mp * u; // nodal momenta
+    Eigen::Vector2d momentum = Eigen::Vector2d::Zero();
+    for (int i = 0; i < nodes.size(); ++i)
+        momentum += p.segment<2>(2 * i);
+    BOOST_TEST((momentum - m * v).norm() <= 1e-13 * m * v.norm());
+    BOOST_TEST(std::abs(0.5 * u.dot(p) - 0.5 * m * v.squaredNorm()) <= 1e-13 * m * v.squaredNorm());
+    BOOST_TEST((SparseMatrix(mp.transpose()) - mp).norm() <= 1e-15 * mp.norm());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig{Eigen::MatrixXd(mp)};
+    const Eigen::VectorXd lambda = eig.eigenvalues();
+    int positive = 0;
+    for (int i = 0; i < lambda.size(); ++i)
+        positive += lambda(i) > 1e-12 * m ? 1 : 0;
+    BOOST_TEST(lambda.minCoeff() >= -1e-12 * m);
+    BOOST_TEST(positive == 2);
+    BOOST_CHECK_THROW(point_mass_matrix(mls, pattern, {1.0, 0.5}, -1.0), std::invalid_argument);
 }

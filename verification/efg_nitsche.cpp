@@ -73,7 +73,8 @@ BOOST_AUTO_TEST_CASE(nitsche_terms_are_consistent_with_a_reproduced_field) {
     for (int i = 0; i < p.nodes.size(); ++i)
         u.segment<2>(2 * i) = linear_field(p.nodes.position(i));
     const SparseMatrix k = nitsche_matrix(p.mls, p.pattern, p.left, p.D, p.beta, {}, 1.0);
-    const Eigen::VectorXd f = nitsche_force_vector(p.mls, p.left, p.D, p.beta, {}, linear_field, 1.0);
+    const Eigen::VectorXd f =
+        nitsche_force_vector(p.mls, p.left, p.D, p.beta, {}, linear_field, 1.0);
     const Eigen::Vector3d sigma = p.D * linear_strain;
     const Eigen::VectorXd t = traction_force_vector(
         p.mls, p.left,
