@@ -1,8 +1,9 @@
 #include "cantilever_frequencies.hpp"
 
+#include "brent_root.hpp"
+
 #include <Eigen/Dense>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 #include <cmath>
 #include <memory>
@@ -30,24 +31,6 @@ void validate(const BeamSection& b, bool timoshenko) {
         positive("shear_modulus", b.shear_modulus);
         positive("shear_coefficient", b.shear_coefficient);
     }
-}
-
-// Brent's method on [lo, hi] (f(lo) f(hi) < 0) to a relative tolerance of 1e-14.
-template <class F> double brent(F f, double lo, double hi) {
-    gsl_function fn;
-    fn.function = [](double x, void* p) { return (*static_cast<F*>(p))(x); };
-    fn.params = &f;
-    std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
-        gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-    if (gsl_root_fsolver_set(s.get(), &fn, lo, hi) != GSL_SUCCESS)
-        throw std::runtime_error("beam frequency oracle: gsl_root_fsolver_set failed");
-    for (int iter = 0; iter < 200; ++iter) {
-        if (gsl_root_fsolver_iterate(s.get()) != GSL_SUCCESS)
-            throw std::runtime_error("beam frequency oracle: gsl_root_fsolver_iterate failed");
-        const double a = gsl_root_fsolver_x_lower(s.get()), b = gsl_root_fsolver_x_upper(s.get());
-        if (gsl_root_test_interval(a, b, 0.0, 1e-14) == GSL_SUCCESS) break;
-    }
-    return gsl_root_fsolver_root(s.get());
 }
 
 // Determinant of the Timoshenko boundary-condition matrix at omega (rows scaled by
@@ -88,7 +71,7 @@ std::vector<double> euler_bernoulli_cantilever_eigenvalues(int count) {
     std::vector<double> roots;
     for (int k = 1; k <= count; ++k) {
         const double centre = (2 * k - 1) * std::numbers::pi / 2.0;
-        roots.push_back(brent(f, centre - 0.5, centre + 0.5));
+        roots.push_back(detail::brent_root(f, centre - 0.5, centre + 0.5, "beam frequency oracle"));
     }
     return roots;
 }
@@ -120,7 +103,9 @@ std::vector<double> timoshenko_cantilever_frequencies(const BeamSection& b, int 
                                      " frequencies lie below the cut-off " +
                                      std::to_string(cutoff) + " rad/s");
         const double f_hi = det(hi);
-        if (f_lo == 0.0 || f_lo * f_hi < 0.0) out.push_back(f_lo == 0.0 ? lo : brent(det, lo, hi));
+        if (f_lo == 0.0 || f_lo * f_hi < 0.0)
+            out.push_back(f_lo == 0.0 ? lo
+                                      : detail::brent_root(det, lo, hi, "beam frequency oracle"));
         lo = hi;
         f_lo = f_hi;
     }

@@ -2,11 +2,12 @@
 // cantilever_tip_mass.hpp for the equations and sources.
 #include "cantilever_tip_mass.hpp"
 
+#include "brent_root.hpp"
+
 #include "argument_checks.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_roots.h>
 
 #include <cmath>
 #include <cstddef>
@@ -59,25 +60,6 @@ double mass_ratio(const BeamSection& b, double tip_mass) {
 double frequency_scale(const BeamSection& b) {
     const double L2 = b.length * b.length;
     return std::sqrt(b.youngs_modulus * b.second_moment / (b.density * b.area)) / L2;
-}
-
-/// Brent's method on [lo, hi] (f(lo) f(hi) < 0) to a relative tolerance of 1e-14.
-template <class F> double brent(F f, double lo, double hi) {
-    gsl_function fn;
-    fn.function = [](double x, void* p) { return (*static_cast<F*>(p))(x); };
-    fn.params = &f;
-    std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
-        gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-    if (!s) throw std::runtime_error(std::string(oracle_name) + "gsl_root_fsolver_alloc failed");
-    if (gsl_root_fsolver_set(s.get(), &fn, lo, hi) != GSL_SUCCESS)
-        throw std::runtime_error(std::string(oracle_name) + "gsl_root_fsolver_set failed");
-    for (int iter = 0; iter < 200; ++iter) {
-        if (gsl_root_fsolver_iterate(s.get()) != GSL_SUCCESS)
-            throw std::runtime_error(std::string(oracle_name) + "gsl_root_fsolver_iterate failed");
-        const double a = gsl_root_fsolver_x_lower(s.get()), b = gsl_root_fsolver_x_upper(s.get());
-        if (gsl_root_test_interval(a, b, 0.0, 1e-14) == GSL_SUCCESS) break;
-    }
-    return gsl_root_fsolver_root(s.get());
 }
 
 /// sinh u - sin u without the cancellation of the direct difference for small u: the series
@@ -167,7 +149,7 @@ std::vector<double> tip_mass_cantilever_eigenvalues(double mu, int count) {
         if (f_hi == 0.0)
             roots.push_back(hi);
         else if (f_lo * f_hi < 0.0)
-            roots.push_back(brent(f, lo, hi));
+            roots.push_back(detail::brent_root(f, lo, hi, "tip-mass cantilever oracle"));
         lo = hi;
         f_lo = f_hi;
     }
