@@ -28,7 +28,9 @@ std::string shell_quoted(const std::string& s) {
 int run_benchmarks(const std::vector<std::string>& args) {
     std::string filter = ".*";
     for (std::size_t i = 1; i < args.size(); ++i) {
-        if (args[i] == "--filter" && i + 1 < args.size())
+        if (args[i] == "--filter" && i + 1 == args.size())
+            throw UsageError("option --filter needs a value (a POSIX extended regular expression)");
+        if (args[i] == "--filter")
             filter = args[++i];
         else
             throw UsageError("unknown option '" + args[i] + "' (demefg bench [--filter REGEX])");

@@ -154,7 +154,9 @@ Study cantilever_modal_study(const StudyOptions& options) {
     st.check("with a tip mass (mu = 0 ... 4, L/D = 20) the first EFG frequency is within 0.5 % "
              "of the Euler-Bernoulli tip-mass frequency equation",
              worst_tip < 0.005, "worst |omega_efg / omega_eb - 1| = " + fmt_digits(worst_tip));
-    // The frequency drop omega(mu) / omega(0) cancels most of both errors.
+    // In the drop omega(mu) / omega(0) the discretisation error largely cancels, and Euler-
+    // Bernoulli's model error shrinks from its bare-beam 0.15 % towards 0 as the tip mass takes
+    // over the kinetic energy: the ratio carries <= 0.15 % of each, 0.3 % bounds them.
     st.check("the frequency drop omega(mu) / omega(0) caused by the tip mass matches Euler-"
              "Bernoulli within 0.3 %",
              worst_drop < 0.003, "worst relative difference " + fmt_digits(worst_drop));

@@ -40,7 +40,6 @@ class ShiftInvert {
     Eigen::Index rows() const { return k_->rows(); }
     Eigen::Index cols() const { return k_->cols(); }
     void set_shift(double sigma) {
-        factor_.reset();
         factor_.emplace(sigma == 0.0 ? *k_ : SparseMatrix(*k_ - sigma * *m_));
     }
     void perform_op(const double* x_in, double* y_out) const {
