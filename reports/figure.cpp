@@ -1,7 +1,7 @@
-#include "report.hpp"
+#include "reports/report.hpp"
 
-#include "build_info.hpp"
-#include "result_writer.hpp"
+#include "cases/framework/result_writer.hpp"
+#include "generated/build_info.hpp"
 
 #include <cmath>
 #include <cstdlib>

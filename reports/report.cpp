@@ -1,8 +1,8 @@
-#include "report.hpp"
+#include "reports/report.hpp"
 
-#include "build_info.hpp"
-#include "case_registry.hpp"
-#include "result_writer.hpp"
+#include "cases/framework/case_registry.hpp"
+#include "cases/framework/result_writer.hpp"
+#include "generated/build_info.hpp"
 
 #include <chrono>
 #include <cmath>

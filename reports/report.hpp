@@ -3,7 +3,7 @@
 // DIR/data/. Never edited by hand; deterministic but for the wall times.
 #pragma once
 
-#include "study.hpp"
+#include "cases/framework/study.hpp"
 
 #include <string>
 #include <vector>

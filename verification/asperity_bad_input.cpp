@@ -4,8 +4,8 @@
 #define BOOST_TEST_MODULE asperity_bad_input
 #include <boost/test/unit_test.hpp>
 
-#include "asperity_case.hpp"
-#include "asperity_event_driven.hpp"
+#include "cases/asperity/case.hpp"
+#include "oracles/asperity/event_driven.hpp"
 
 #include <functional>
 #include <string>

@@ -4,8 +4,8 @@
 #define BOOST_TEST_MODULE asperity_oracle_selftest
 #include <boost/test/unit_test.hpp>
 
-#include "asperity_event_driven.hpp"
-#include "asperity_stepped.hpp"
+#include "oracles/asperity/event_driven.hpp"
+#include "oracles/asperity/stepped.hpp"
 
 #include <cmath>
 

@@ -4,9 +4,9 @@
 #define BOOST_TEST_MODULE asperity_verification
 #include <boost/test/unit_test.hpp>
 
-#include "study_checks.hpp"
+#include "verification/support/study_checks.hpp"
 
-#include "asperity_studies.hpp"
+#include "cases/asperity/studies.hpp"
 
 using namespace demefg::cases;
 

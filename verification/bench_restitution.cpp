@@ -5,7 +5,7 @@
 #define BOOST_TEST_MODULE bench_restitution
 #include <boost/test/unit_test.hpp>
 
-#include "restitution_case.hpp"
+#include "cases/restitution/case.hpp"
 
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"

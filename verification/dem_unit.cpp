@@ -7,7 +7,7 @@
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "geometry/narrow_phase.hpp"
-#include "stability.hpp"
+#include "oracles/integrators/central_difference_stability.hpp"
 
 #include <cmath>
 

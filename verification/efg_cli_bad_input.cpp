@@ -3,7 +3,7 @@
 #define BOOST_TEST_MODULE efg_cli_bad_input
 #include <boost/test/unit_test.hpp>
 
-#include "cli_runner.hpp"
+#include "verification/support/cli_runner.hpp"
 
 #include <string>
 

@@ -5,9 +5,9 @@
 #define BOOST_TEST_MODULE efg_dynamic_studies
 #include <boost/test/unit_test.hpp>
 
-#include "study_checks.hpp"
+#include "verification/support/study_checks.hpp"
 
-#include "cantilever_efg_studies.hpp"
+#include "cases/cantilever_efg/studies.hpp"
 
 using namespace demefg::cases;
 

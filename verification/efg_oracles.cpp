@@ -2,10 +2,10 @@
 #define BOOST_TEST_MODULE efg_oracles
 #include <boost/test/unit_test.hpp>
 
-#include "cantilever_euler_bernoulli.hpp"
-#include "cantilever_frequencies.hpp"
-#include "cantilever_timoshenko.hpp"
-#include "newmark_amplification.hpp"
+#include "oracles/beam/cantilever_euler_bernoulli.hpp"
+#include "oracles/beam/cantilever_frequencies.hpp"
+#include "oracles/beam/cantilever_timoshenko.hpp"
+#include "oracles/integrators/newmark_amplification.hpp"
 
 #include <cmath>
 

@@ -5,8 +5,8 @@
 #define BOOST_TEST_MODULE efg_tip_mass_oracle
 #include <boost/test/unit_test.hpp>
 
-#include "cantilever_frequencies.hpp"
-#include "cantilever_tip_mass.hpp"
+#include "oracles/beam/cantilever_frequencies.hpp"
+#include "oracles/beam/cantilever_tip_mass.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 # Contact-detection tests (issue 4). Included by verification/CMakeLists.txt.
-# The studies and the CGAL oracle live in demefg_cases (cases/geometry_*.cpp).
+# The studies live in demefg_cases (cases/kernel/geometry/), the CGAL oracle in
+# demefg_exact_geometry (oracles/exact_geometry/).
 set(_geo_dir ${CMAKE_CURRENT_LIST_DIR})
 demefg_add_test(geometry_unit SOURCES ${_geo_dir}/geometry_unit.cpp LABELS unit
                 LIBS demefg_core)
@@ -10,6 +11,7 @@ demefg_add_test(geometry_exact SOURCES ${_geo_dir}/geometry_exact.cpp
 # Benchmarks: a plain program (no Boost.Test main), label bench only.
 add_executable(bench_broad_phase ${_geo_dir}/bench_broad_phase.cpp)
 target_link_libraries(bench_broad_phase PRIVATE demefg_cases)
+target_include_directories(bench_broad_phase PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_broad_phase COMMAND bench_broad_phase)
 set_tests_properties(bench_broad_phase PROPERTIES LABELS bench TIMEOUT 600)
 set_property(GLOBAL APPEND PROPERTY DEMEFG_BENCHMARKS bench_broad_phase) # for `demefg bench`

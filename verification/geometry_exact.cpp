@@ -3,9 +3,9 @@
 #define BOOST_TEST_MODULE geometry_exact
 #include <boost/test/unit_test.hpp>
 
-#include "study_checks.hpp"
+#include "verification/support/study_checks.hpp"
 
-#include "geometry_studies.hpp"
+#include "cases/kernel/geometry/studies.hpp"
 
 using namespace demefg::cases;
 

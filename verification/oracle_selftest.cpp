@@ -10,11 +10,11 @@
 #define BOOST_TEST_MODULE oracle_selftest
 #include <boost/test/unit_test.hpp>
 
-#include "contact_ode.hpp"
-#include "cvode_session.hpp"
-#include "inverse_restitution.hpp"
-#include "restitution_closed_form.hpp"
-#include "stability.hpp"
+#include "oracles/common/cvode_session.hpp"
+#include "oracles/contact/contact_ode.hpp"
+#include "oracles/contact/inverse_restitution.hpp"
+#include "oracles/contact/restitution_closed_form.hpp"
+#include "oracles/integrators/central_difference_stability.hpp"
 
 #include <gsl/gsl_sf_gamma.h>
 

@@ -4,9 +4,9 @@
 #define BOOST_TEST_MODULE restitution_verification
 #include <boost/test/unit_test.hpp>
 
-#include "study_checks.hpp"
+#include "verification/support/study_checks.hpp"
 
-#include "restitution_studies.hpp"
+#include "cases/restitution/studies.hpp"
 
 using namespace demefg::cases;
 

@@ -1,0 +1,446 @@
+// ============================================================================================
+// Case `asperity` — thesis §5.2-5.4.3, Fig. 5-7 to 5-10 (a disc travelling on an asperity
+// surface)
+// --------------------------------------------------------------------------------------------
+// Experiment: a disc of radius r = 0.3 m (density 2000 kg/m^3, mass per unit thickness) starts
+//   on top of the first of a row of fixed base discs r_b = 0.05 m (edge to edge, or with gaps
+//   gap_ratio * r_b between edges) with a horizontal velocity v0 = 0.5 m/s (also 0.3, 1.0),
+//   bounces and slides over them under gravity, frictionless, and comes to rest in a valley.
+//
+//        ->  ( M )                     y
+//   ____(o)(o)(o)(o)(o)(o)(o)____      ^
+//        1  2  3  ...  base discs      +--> x      substrate y = 0 under the base discs
+//
+// DEM (kernel): Hertz contact in PFC form, k_H = 2 G sqrt(2 R~)/(3 (1 - nu)), R~ = 2 r r_b/(r +
+//   r_b), G = 100 GPa, nu = 0.3; viscous normal dashpot, damping ratio beta_n (tangent
+//   stiffness, tension `full`); the base discs are fixed (never integrated, fixed pairs never
+//   tested). The energy ledger per base disc follows thesis eq. 5.39-5.41 (mechanical energy
+//   E_m = E_k + E_s + U, dashpot energy E_beta, total E_t = E_m + E_beta).
+// Oracle: a hard disc (no overlap) as a hybrid system integrated by SUNDIALS CVODE with root
+//   functions (oracles/asperity_event_driven.hpp): flight, sliding, collisions v_n -> -e v_n,
+//   lift-off, transfer, reversal, chattering ended below a rebound normal speed of 1e-5 m/s,
+//   rest detected. e is given, or from beta_n by Kawaguchi et al. (1992) (thesis eq. 5.21 with
+//   its minus sign restored) or by the Hertz + viscous dashpot relation of Antypov & Elliott
+//   (2011) with alpha = sqrt(6) beta_n (restitution_from). The thesis's own fixed-step
+//   algorithm (eq. 5.4-5.38, corrected; oracles/asperity_stepped.hpp) is the second reference.
+// Compared: rest_valley (exactly), rest_x, travel_distance, time_to_rest, collision_count,
+//   energy_dissipated; the horizontal velocity and the energies against distance. Error
+//   model: the DEM differs from the hard disc by its overlap delta ~ (m v_n^2/k_H)^(2/5) and
+//   contact duration ~ delta/v_n (both ~ G^(-2/5)), and by the time step (first order: the
+//   lagged dashpot). The studies measure both orders and the resulting trajectory error.
+// Labels: verification (the asperity studies), unit (oracle self-tests), stress (bad input).
+// Sample runs:
+//   demefg run asperity
+//   demefg oracle asperity --set initial_velocity=1.0 --set restitution_from=kawaguchi
+//   demefg run asperity --set damping_ratio=0.9 --set gap_ratio=0.5 --out out/gap
+// ============================================================================================
+#include "cases/asperity/case.hpp"
+
+#include "oracles/asperity/event_driven.hpp"
+#include "oracles/contact/restitution_closed_form.hpp"
+
+#include "dem/contact_parameters.hpp"
+#include "dem/normal_law.hpp"
+#include "dem/solver.hpp"
+#include "dem/vtk_writer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace demefg::cases {
+
+Parameters asperity_parameters() {
+    return Parameters(
+        "asperity",
+        {
+            number("radius", "m", 0.3, positive(), "moving disc radius r"),
+            number("base_radius", "m", 0.05, positive(), "base disc radius r_b"),
+            number("base_count", "-", 40.0, Range{3.0, 1e5, true, true},
+                   "number of base discs (an integer)"),
+            number("gap_ratio", "-", 0.0, non_negative(),
+                   "gap between base disc edges as a multiple of base_radius"),
+            number("density", "kg/m^3", 2000.0, positive(), "density of all discs"),
+            number("shear_modulus", "Pa", 1e11, positive(), "Hertz shear modulus G"),
+            number("poisson_ratio", "-", 0.3, Range{-1.0, 0.5, false, true},
+                   "Hertz Poisson's ratio nu"),
+            number("damping_ratio", "-", 0.5, non_negative(),
+                   "critical damping ratio beta_n of the viscous normal dashpot"),
+            number("initial_velocity", "m/s", 0.5, positive(), "horizontal start velocity v0"),
+            number("gravity", "m/s^2", 9.81, positive(), "gravitational acceleration g"),
+            number("dt", "s", std::nullopt, positive(),
+                   "DEM time step (default: 1/20 of the critical step at the hardest impact)"),
+            number("restitution_coefficient", "-", std::nullopt, closed(0.0, 1.0),
+                   "oracle: e (default: from damping_ratio by restitution_from)"),
+            choice("restitution_from", {"hertz", "kawaguchi"}, "hertz",
+                   "oracle: e from damping_ratio by Antypov-Elliott (Hertz + dashpot) or "
+                   "Kawaguchi (linear spring-dashpot, the thesis's eq. 5.21)"),
+        });
+}
+
+namespace {
+
+// The DEM step as a fraction of the critical step at the hardest impact: omega dt <= 0.06,
+// so the first-order error of the lagged dashpot in e, about beta omega dt (1 + e), stays
+// below 0.04 at the hardest impact and smaller at the usual ones (the study measures it).
+constexpr double dt_fraction_of_critical = 0.05;
+
+} // namespace
+
+AsperitySetup asperity_setup(const Parameters& p) {
+    AsperitySetup s;
+    s.radius = p.number("radius");
+    s.base_radius = p.number("base_radius");
+    const double count = p.number("base_count");
+    if (count != std::floor(count))
+        p.reject("base_count", "the integers in [3, 1e+05]", "a number of discs");
+    s.base_count = int(count);
+    s.gap_ratio = p.number("gap_ratio");
+    s.density = p.number("density");
+    s.gravity = p.number("gravity");
+    s.initial_velocity = p.number("initial_velocity");
+    s.shear_modulus = p.number("shear_modulus");
+    s.poisson_ratio = p.number("poisson_ratio");
+    s.damping_ratio = p.number("damping_ratio");
+    // `full` tension Hertz contacts end at zero overlap only for alpha = sqrt(6) beta <
+    // sqrt(5) (Antypov & Elliott 2011).
+    const double beta_limit = std::sqrt(5.0 / 6.0);
+    if (!(s.damping_ratio < beta_limit))
+        p.reject("damping_ratio", "[0, " + format_number(beta_limit) + ")",
+                 "above it a Hertz contact with tension=full never separates");
+    s.mass = dem::particle_mass<2>(s.density, s.radius);
+    s.hertz_stiffness = dem::hertz_stiffness_pfc(s.shear_modulus, s.poisson_ratio,
+                                                 dem::hertz_radius_pfc(s.radius, s.base_radius));
+    s.spacing = (2.0 + s.gap_ratio) * s.base_radius;
+
+    // Every normal impact speed is below the speed the disc can have anywhere: v0 plus the
+    // fall from the top of a base disc to the substrate at most.
+    const double fall = s.radius + s.base_radius;
+    s.max_impact_speed =
+        std::sqrt(s.initial_velocity * s.initial_velocity + 2.0 * s.gravity * fall);
+    // Peak overlap of an elastic Hertz impact at that speed, (5 m V^2 / (4 k_H))^(2/5), and
+    // the tangent stiffness there: the stiffest state a contact reaches.
+    const double peak = std::pow(
+        5.0 * s.mass * s.max_impact_speed * s.max_impact_speed / (4.0 * s.hertz_stiffness), 0.4);
+    const double k_tangent = 1.5 * s.hertz_stiffness * std::sqrt(peak);
+    const double c = 2.0 * s.damping_ratio * std::sqrt(s.mass * k_tangent);
+    s.stable_dt = dem::critical_time_step(k_tangent, c, s.mass);
+    if (auto dt = p.optional_number("dt")) {
+        s.dt = *dt;
+        if (!(s.dt < s.stable_dt))
+            p.reject("dt", "(0, " + format_number(s.stable_dt) + ") s",
+                     "above the central-difference limit at the hardest impact");
+    } else {
+        s.dt = dt_fraction_of_critical * s.stable_dt;
+    }
+
+    if (auto e = p.optional_number("restitution_coefficient")) {
+        s.restitution = *e;
+        s.restitution_from = "given";
+    } else if (p.choice("restitution_from") == "kawaguchi") {
+        s.restitution = oracle::kawaguchi_restitution(s.damping_ratio);
+        s.restitution_from = "kawaguchi";
+    } else {
+        s.restitution = oracle::antypov_elliott_restitution(std::sqrt(6.0) * s.damping_ratio);
+        s.restitution_from = "hertz";
+    }
+    return s;
+}
+
+oracle::AsperityInput asperity_oracle_input(const AsperitySetup& s) {
+    oracle::AsperityInput in;
+    in.surface = oracle::even_asperity_surface(s.base_count, s.base_radius, s.gap_ratio);
+    in.radius = s.radius;
+    in.mass = s.mass;
+    in.gravity = s.gravity;
+    in.start_x = in.surface.centre_x.front();
+    in.start_y = s.radius + s.base_radius; // on top of the first base disc, touching
+    in.start_vx = s.initial_velocity;
+    in.start_vy = 0.0;
+    in.restitution = s.restitution;
+    return in;
+}
+
+namespace {
+
+[[noreturn]] void too_few_base_discs(const AsperitySetup& s, const std::string& what) {
+    throw UsageError("parameter base_count = " + std::to_string(s.base_count) +
+                     " is too small for the travel: " + what +
+                     " (allowed: enough base discs to come to rest on)");
+}
+
+} // namespace
+
+AsperityMeasurement measurement_from_oracle(const AsperitySetup& s,
+                                            const oracle::AsperityResult& r) {
+    AsperityMeasurement m;
+    const double x0 = s.base_radius;
+    m.rest_valley = r.rest_valley + 1;
+    m.rest_x = r.rest_x;
+    m.travel_distance = r.rest_x - x0;
+    m.time_to_rest = r.time_to_rest;
+    m.collision_count = long(r.collisions.size());
+    m.energy_dissipated = r.energy_dissipated;
+    m.steps = r.solver_steps;
+    m.samples = r.samples;
+    m.strain.assign(r.samples.size(), 0.0);
+    m.primary_loss.assign(std::size_t(s.base_count), 0.0);
+    m.total_loss.assign(std::size_t(s.base_count), 0.0);
+    m.contacts_per_disc.assign(std::size_t(s.base_count), 0);
+    for (const auto& c : r.collisions) {
+        if (c.base < 0) continue;
+        const auto j = std::size_t(c.base);
+        m.total_loss[j] += c.energy_lost;
+        if (c.primary) m.primary_loss[j] = c.energy_lost;
+        ++m.contacts_per_disc[j];
+    }
+    return m;
+}
+
+AsperityMeasurement run_asperity_oracle(const AsperitySetup& s, double sample_interval,
+                                        double chatter_speed, double relative_tolerance) {
+    oracle::AsperityInput in = asperity_oracle_input(s);
+    in.sample_interval = sample_interval;
+    in.chatter_speed = chatter_speed;
+    in.relative_tolerance = relative_tolerance;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        const oracle::AsperityResult r = oracle::solve_asperity_event_driven(in);
+        AsperityMeasurement m = measurement_from_oracle(s, r);
+        m.wall_seconds = seconds_since(t0);
+        return m;
+    } catch (const oracle::AsperityPastEnd& e) {
+        too_few_base_discs(s, e.what());
+    }
+}
+
+// ---- The kernel run ----------------------------------------------------------------------
+//
+// Phases: build the scene (moving disc 0, base discs 1..N fixed, the substrate as a segment),
+// step, and at each step read the contact list for the per-base-disc ledger (thesis eq.
+// 5.39-5.41), the samples, the collision count (contact episodes with base discs) and the
+// rest test.
+//
+// Rest: the disc touches two adjacent base discs and its speed has stayed below rest_speed
+// for rest_hold seconds. rest_speed = 1e-3 m/s: below it the disc's rocking in the valley
+// changes the time to rest by less than 0.1 s (the oracle's time to rest moves by 0.09 s
+// between chatter speeds 1e-3 and 1e-6 m/s); rest_hold = 0.2 s spans several rocking
+// periods at that speed and many contact periods, so a turning point is not taken for rest.
+
+namespace {
+
+constexpr double rest_speed = 1e-3;       // [m/s]
+constexpr double rest_hold = 0.2;         // [s]
+constexpr double max_travel_time = 500.0; // [s]: no rest by then is a bug, not a result
+
+using Law = dem::NormalLaw<dem::HertzSpring, dem::ViscousDashpot>;
+
+} // namespace
+
+AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemControls& ctl) {
+    using demefg::Vec;
+    const auto clock_start = std::chrono::steady_clock::now();
+    dem::Scene<2> scene;
+    scene.gravity = Vec<2>(0.0, -s.gravity);
+    const double x0 = s.base_radius;
+    const double base_mass = dem::particle_mass<2>(s.density, s.base_radius);
+    scene.particles.add(Vec<2>(x0, s.radius + s.base_radius), Vec<2>(s.initial_velocity, 0.0),
+                        s.radius, s.mass);
+    for (int j = 0; j < s.base_count; ++j)
+        scene.particles.add(Vec<2>(x0 + s.spacing * j, 0.0), Vec<2>::Zero(), s.base_radius,
+                            base_mass, true);
+    const double x_last = x0 + s.spacing * (s.base_count - 1);
+    // The substrate: reached only through gaps wide enough (gap_ratio large); it uses the
+    // base contact's k_H (one law for the scene), which only matters if it is reached.
+    scene.segments.push_back(
+        {Vec<2>(x0 - s.base_radius, 0.0), Vec<2>(x_last + s.base_radius, 0.0)});
+
+    dem::SolverOptions options;
+    options.dt = s.dt;
+    const Law law{dem::HertzSpring{s.hertz_stiffness},
+                  dem::ViscousDashpot{s.damping_ratio, dem::DashpotStiffness::tangent},
+                  dem::TensionPolicy::full};
+    dem::Solver<2, Law> solver(scene, law, options);
+    const auto& x = scene.particles.position[0];
+    const auto& v = scene.particles.velocity[0];
+
+    AsperityMeasurement m;
+    const auto n_base = std::size_t(s.base_count);
+    m.primary_loss.assign(n_base, 0.0);
+    m.total_loss.assign(n_base, 0.0);
+    m.contacts_per_disc.assign(n_base, 0);
+    std::vector<char> touching(n_base, 0), primary_open(n_base, 0), seen(n_base, 0);
+    const long sample_every = std::max(1L, std::lround(ctl.sample_interval / s.dt));
+    const double y_start = s.radius + s.base_radius;
+    const double kinetic_0 = 0.5 * s.mass * s.initial_velocity * s.initial_velocity;
+    bool ended = false;
+    double total_0 = 0.0, worst_balance = 0.0, slow_since = -1.0, mechanical = 0.0;
+    for (;;) {
+        const Vec<2> x_n = x;      // level n
+        const Vec<2> v_before = v; // v^{n-1/2}
+        if (ctl.vtk_every > 0 && solver.step_count() % ctl.vtk_every == 0)
+            dem::write_vtp<2>((std::filesystem::path(ctl.vtk_dir) /
+                               ("asperity_" + std::to_string(solver.step_count()) + ".vtp"))
+                                  .string(),
+                              scene.particles);
+        solver.step();
+        const long n = solver.step_count() - 1;
+        const double t = solver.force_time();
+        const Vec<2> v_n = 0.5 * (v_before + v); // v^n
+        const auto& ledger = solver.energy();
+        if (n == 0) total_0 = ledger.total();
+        worst_balance = std::max(worst_balance, std::abs(ledger.total() - total_0));
+        // Per base disc: contact episodes and the dashpot work F_d * overlap_rate * dt.
+        std::vector<char> now(n_base, 0);
+        int touching_count = 0, first = -1, second = -1;
+        for (const auto& c : solver.contacts()) {
+            if (c.kind != dem::PartnerKind::particle) continue;
+            const auto j = std::size_t(c.partner - 1);
+            now[j] = 1;
+            const double work = c.force.dashpot * c.overlap_rate * s.dt;
+            m.total_loss[j] += work;
+            if (primary_open[j] || !seen[j]) {
+                primary_open[j] = 1;
+                seen[j] = 1;
+                m.primary_loss[j] += work;
+            }
+            (first < 0 ? first : second) = int(j);
+            ++touching_count;
+        }
+        for (std::size_t j = 0; j < n_base; ++j) {
+            if (now[j] && !touching[j]) {
+                ++m.contacts_per_disc[j];
+                ++m.collision_count;
+            }
+            if (!now[j] && touching[j]) primary_open[j] = 0;
+            touching[j] = now[j];
+        }
+        mechanical = ledger.kinetic + ledger.strain + s.mass * s.gravity * (x_n.y() - y_start);
+        if (n % sample_every == 0) {
+            oracle::AsperitySample sm;
+            sm.time = t;
+            sm.x = x_n.x();
+            sm.y = x_n.y();
+            sm.vx = v_n.x();
+            sm.vy = v_n.y();
+            sm.kinetic = ledger.kinetic;
+            sm.potential = s.mass * s.gravity * (x_n.y() - y_start);
+            sm.dissipated = ledger.dashpot;
+            m.samples.push_back(sm);
+            m.strain.push_back(ledger.strain);
+        }
+        if (x_n.x() > x_last || x_n.x() < x0)
+            too_few_base_discs(s, "the disc passes the top of the " +
+                                      std::string(x_n.x() > x_last ? "last" : "first") +
+                                      " base disc at t = " + format_number(t) + " s");
+        if (ctl.end_time > 0.0 && t >= ctl.end_time * (1.0 - 1e-12)) {
+            slow_since = t;
+            ended = true;
+            break;
+        }
+        const bool valley = touching_count == 2 && std::abs(first - second) == 1;
+        if (valley && v_n.norm() < rest_speed) {
+            if (slow_since < 0.0) slow_since = t;
+            if (t - slow_since >= rest_hold) break;
+        } else {
+            slow_since = -1.0;
+        }
+        if (t > max_travel_time)
+            throw std::runtime_error("asperity DEM: no rest within " +
+                                     format_number(max_travel_time) + " s");
+    }
+    m.steps = solver.step_count();
+    m.time_to_rest = slow_since;
+    m.rest_x = x.x();
+    m.rest_valley = ended ? 0 : int(std::floor((x.x() - x0) / s.spacing)) + 1;
+    m.travel_distance = x.x() - x0;
+    m.energy_dissipated = -mechanical; // E_m(0) = kinetic_0 + 0 strain + 0 potential
+    m.energy_dissipated += kinetic_0;
+    m.energy_balance_error = worst_balance / kinetic_0;
+    m.wall_seconds = seconds_since(clock_start);
+    return m;
+}
+
+// ---- Outputs -------------------------------------------------------------------------------
+
+namespace {
+
+Table velocity_series(const AsperityMeasurement& m) {
+    Table t;
+    t.name = "velocity_vs_distance";
+    t.columns = {"time [s]", "distance [m]", "horizontal_velocity [m/s]",
+                 "vertical_velocity [m/s]"};
+    const double x0 = m.samples.empty() ? 0.0 : m.samples.front().x;
+    for (const auto& s : m.samples)
+        t.add_row({s.time, s.x - x0, s.vx, s.vy});
+    return t;
+}
+
+Table energy_series(const AsperityMeasurement& m) {
+    Table t;
+    t.name = "energy_vs_distance";
+    t.columns = {"distance [m]",     "kinetic [J/m]",    "potential [J/m]", "strain [J/m]",
+                 "mechanical [J/m]", "dissipated [J/m]", "total [J/m]"};
+    const double x0 = m.samples.empty() ? 0.0 : m.samples.front().x;
+    for (std::size_t i = 0; i < m.samples.size(); ++i) {
+        const auto& s = m.samples[i];
+        const double e_m = s.kinetic + s.potential + m.strain[i]; // thesis eq. 5.40
+        t.add_row({s.x - x0, s.kinetic, s.potential, m.strain[i], e_m, s.dissipated,
+                   e_m + s.dissipated}); // eq. 5.41
+    }
+    return t;
+}
+
+CaseResult to_case_result(const std::string& engine, const AsperityMeasurement& m) {
+    CaseResult r;
+    r.engine = engine;
+    r.output("rest_valley", double(m.rest_valley));
+    r.output("rest_x", m.rest_x);
+    r.output("travel_distance", m.travel_distance);
+    r.output("time_to_rest", m.time_to_rest);
+    r.output("collision_count", double(m.collision_count));
+    r.output("energy_dissipated", m.energy_dissipated);
+    r.series.push_back(velocity_series(m));
+    r.series.push_back(energy_series(m));
+    r.wall_seconds = m.wall_seconds;
+    return r;
+}
+
+} // namespace
+
+CaseInfo asperity_case_info() {
+    CaseInfo info;
+    info.name = "asperity";
+    info.summary = "disc travelling on an asperity surface: DEM against the event-driven "
+                   "hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)";
+    info.parameters = asperity_parameters;
+    info.run = [](const Parameters& p, const RunOptions& o) {
+        const AsperitySetup s = asperity_setup(p);
+        AsperityDemControls ctl;
+        ctl.vtk_every = o.vtk_every;
+        ctl.vtk_dir = o.out_dir;
+        const AsperityMeasurement m = run_asperity_dem(s, ctl);
+        CaseResult r = to_case_result("dem", m);
+        r.output("energy_balance_error", m.energy_balance_error);
+        r.output("time_step", s.dt);
+        r.output("stable_time_step", s.stable_dt);
+        r.output("steps", double(m.steps));
+        r.notes.push_back("collision_count counts contact episodes with base discs; "
+                          "time_to_rest: speed below 1e-3 m/s in a valley for 0.2 s");
+        return r;
+    };
+    info.oracle = [](const Parameters& p) {
+        const AsperitySetup s = asperity_setup(p);
+        const AsperityMeasurement m = run_asperity_oracle(s);
+        CaseResult r = to_case_result("oracle", m);
+        r.output("restitution_coefficient_used", s.restitution);
+        r.notes.push_back("hard disc, event-driven (CVODE rtol 1e-10), e from " +
+                          s.restitution_from + "; chattering ended below 1e-5 m/s");
+        return r;
+    };
+    return info;
+}
+
+} // namespace demefg::cases

@@ -1,0 +1,79 @@
+// Case `asperity`: a disc travelling on a row of fixed base discs (thesis §5.2-5.4.3,
+// Fig. 5-7 to 5-10). See cases/asperity/case.cpp for the case card.
+#pragma once
+
+#include "cases/framework/case_registry.hpp"
+#include "cases/framework/parameters.hpp"
+#include "oracles/asperity/model.hpp"
+
+#include <vector>
+
+namespace demefg::cases {
+
+/// The parameters with their thesis defaults (§5.3).
+Parameters asperity_parameters();
+
+/// Validated physical set-up (SI units; 2D discs carry mass per unit thickness).
+struct AsperitySetup {
+    double radius = 0, base_radius = 0, gap_ratio = 0, density = 0, gravity = 0;
+    int base_count = 0;
+    double initial_velocity = 0;
+    double shear_modulus = 0, poisson_ratio = 0, damping_ratio = 0;
+    double mass = 0;              ///< rho pi r^2 [kg/m]
+    double hertz_stiffness = 0;   ///< k_H of a moving-disc/base-disc contact [N/m^1.5]
+    double spacing = 0;           ///< base centre spacing (2 + gap_ratio) r_b [m]
+    double max_impact_speed = 0;  ///< bound on any normal impact speed [m/s]
+    double stable_dt = 0;         ///< central-difference limit at that impact's peak [s]
+    double dt = 0;                ///< DEM step [s]
+    double restitution = 0;       ///< the oracle's e
+    std::string restitution_from; ///< "given", "kawaguchi" or "hertz"
+};
+
+AsperitySetup asperity_setup(const Parameters& params);
+
+/// The hard-disc oracle's input for a set-up (start on top of the first base disc).
+oracle::AsperityInput asperity_oracle_input(const AsperitySetup& setup);
+
+/// What one travel gave (kernel or oracle), in the case's output names.
+struct AsperityMeasurement {
+    int rest_valley = 0; ///< k: at rest between base discs k and k+1, counting from 1
+    double rest_x = 0, travel_distance = 0, time_to_rest = 0;
+    long collision_count = 0;
+    double energy_dissipated = 0;    ///< E_m(0) - E_m(rest) [J/m]
+    double energy_balance_error = 0; ///< kernel: max |E_t(t) - E_t(0)| / E_k(0)
+    long steps = 0;
+    double wall_seconds = 0;
+    /// Samples (t, x, y, vx, vy, kinetic, potential, strain, dissipated) every
+    /// sample_interval: the series of the case and the trajectories of the studies.
+    std::vector<oracle::AsperitySample> samples;
+    std::vector<double> strain; ///< strain energy at each sample (kernel) [J/m]
+    /// Per base disc (0-based): dashpot (kernel) or collision (oracle) energy lost in the
+    /// first contact with it and in all contacts with it [J/m], and its contact count.
+    std::vector<double> primary_loss, total_loss;
+    std::vector<long> contacts_per_disc;
+};
+
+struct AsperityDemControls {
+    double sample_interval = 0.01; ///< [s], rounded to a whole number of steps
+    double end_time = 0.0;         ///< [s] > 0: stop there (no rest, rest_valley = 0)
+    long vtk_every = 0;
+    std::string vtk_dir;
+};
+
+/// The kernel run: one free disc, base discs fixed, Hertz + viscous dashpot, frictionless.
+/// Throws UsageError if the disc leaves the surface (base_count too small).
+AsperityMeasurement run_asperity_dem(const AsperitySetup& setup,
+                                     const AsperityDemControls& controls = {});
+
+/// The event-driven oracle with the same set-up (samples every sample_interval s).
+AsperityMeasurement run_asperity_oracle(const AsperitySetup& setup, double sample_interval = 0.01,
+                                        double chatter_speed = 1e-5,
+                                        double relative_tolerance = 1e-10);
+
+/// Convert an oracle result (event-driven or stepped) into the case's measurement.
+AsperityMeasurement measurement_from_oracle(const AsperitySetup& setup,
+                                            const oracle::AsperityResult& result);
+
+CaseInfo asperity_case_info();
+
+} // namespace demefg::cases

@@ -1,0 +1,104 @@
+// Asperity study 7, `asperity.thesis_comparison`: the thesis's statements (§5.3,
+// §5.4.1-5.4.3) beside our DEM (G = 100 GPa, thesis set-up) and hard-disc oracle: rest
+// valleys, mean deceleration per metre, strain energy after 0.5 m. Oracle: event-driven hard
+// disc, e = Antypov-Elliott(sqrt(6) beta_n).
+#include "cases/asperity/studies.hpp"
+#include "cases/asperity/study_tools.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace demefg::cases {
+
+using namespace asperity_tools;
+
+namespace {
+
+/// Least-squares slope of y against x.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = double(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sx += x[i];
+        sy += y[i];
+        sxx += x[i] * x[i];
+        sxy += x[i] * y[i];
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/// vx against distance over the travel (to the oracle's first arrival in its rest valley):
+/// the mean deceleration per metre of the saw-tooth (thesis §5.3: 0.25 m/s per m).
+double velocity_gradient(const AsperityMeasurement& m, double travel_end) {
+    std::vector<double> x, v;
+    const double x0 = m.samples.front().x;
+    for (const auto& s : m.samples) {
+        if (s.x - x0 > travel_end) break;
+        x.push_back(s.x - x0);
+        v.push_back(s.vx);
+    }
+    return -slope(x, v);
+}
+
+} // namespace
+
+Study asperity_thesis_comparison(const StudyOptions&) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Study s;
+    s.id = "asperity.thesis_comparison";
+    s.title = "The thesis's statements (§5.3, §5.4.1-5.4.3) beside our DEM and oracle";
+    s.question = "What the thesis reports for the disc on the asperity surface, and what our "
+                 "DEM (G = 100 GPa, thesis set-up) and hard-disc oracle give.";
+    s.oracle = "Event-driven hard disc, e = Antypov-Elliott(sqrt(6) beta_n).";
+    s.acceptance = "Computed, not asserted against the thesis (whose numbers are read off "
+                   "figures): the checks only require both engines to come to rest on the "
+                   "surface and the oracle's mean deceleration to be within a factor 2 of the "
+                   "thesis's 0.25 m/s per m.";
+    Table t;
+    t.name = "asperity_thesis_comparison";
+    t.columns = {"quantity", "thesis", "dem", "oracle"};
+    const AsperitySetup base = asperity_setup(with({}));
+    const AsperityMeasurement d = dem(base);
+    const AsperityMeasurement o = oracle_for(base);
+    const double travel = o.travel_distance;
+    const double grad_o = velocity_gradient(o, travel);
+    const double grad_d = velocity_gradient(d, std::min(travel, d.travel_distance));
+    t.add_row({std::string("rest valley, beta_n = 0.5, v0 = 0.5 m/s"),
+               std::string("DEM = analytic (Fig. 5-7)"), (long long)d.rest_valley,
+               (long long)o.rest_valley});
+    t.add_row(
+        {std::string("mean deceleration dvx/dx [m/s per m], v0 = 0.5"), 0.25, grad_d, grad_o});
+    t.add_row({std::string("... per base disc [m/s]"), 0.013, grad_d * base.spacing,
+               grad_o * base.spacing});
+    for (const char* b : {"0.1", "0.9"}) {
+        const AsperitySetup sb = asperity_setup(with({{"damping_ratio", b}}));
+        const AsperityMeasurement db = dem(sb), ob = oracle_for(sb);
+        t.add_row({std::string("rest valley, beta_n = ") + b + ", v0 = 0.5 m/s",
+                   std::string("19 (between the 19th and 20th base disc)"),
+                   (long long)db.rest_valley, (long long)ob.rest_valley});
+    }
+    const AsperitySetup s10 =
+        asperity_setup(with({{"damping_ratio", "0.9"}, {"initial_velocity", "1.0"}}));
+    const AsperityMeasurement d10 = dem(s10);
+    double max_strain = 0, after = 0;
+    for (std::size_t i = 0; i < d10.samples.size(); ++i) {
+        max_strain = std::max(max_strain, d10.strain[i]);
+        if (d10.samples[i].x - d10.samples.front().x > 0.5) after = std::max(after, d10.strain[i]);
+    }
+    t.add_row({std::string("strain energy after 0.5 m / its maximum, beta_n = 0.9, v0 = 1"),
+               std::string("nearly zero"), after / max_strain, std::string("(no overlap)")});
+    s.check("both engines come to rest on the surface", d.rest_valley > 0 && o.rest_valley > 0,
+            "valleys " + std::to_string(d.rest_valley) + " and " + std::to_string(o.rest_valley));
+    s.check("oracle mean deceleration within a factor 2 of the thesis's 0.25 m/s per m",
+            grad_o > 0.125 && grad_o < 0.5, fmt(grad_o) + " m/s per m");
+    s.discussion = "The thesis's hard-disc claims (rest between the 19th and 20th base disc for "
+                   "beta_n = 0.1 and 0.9) are reproduced by the oracle; the DEM at the thesis "
+                   "stiffness rests earlier and depends on beta_n (study 3).";
+    s.tables = {std::move(t)};
+    s.wall_seconds = seconds_since(t0);
+    return s;
+}
+
+} // namespace demefg::cases

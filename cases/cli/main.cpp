@@ -1,0 +1,113 @@
+// The `demefg` program: list | run CASE | oracle CASE | report | bench.
+//   demefg list
+//   demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]
+//   demefg oracle CASE [--set NAME=VALUE]... [--out DIR]
+//   demefg report [--out DIR] [--quick]
+//   demefg bench [--filter REGEX]
+// Bad input: one line on stderr naming what is wrong and the allowed range, exit status 2,
+// nothing written.
+#include "cases/cli/bench_runner.hpp"
+#include "cases/framework/case_registry.hpp"
+#include "cases/framework/result_writer.hpp"
+
+#include "reports/report.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace demefg::cases;
+
+namespace {
+
+constexpr const char* usage = "usage: demefg list\n"
+                              "       demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]\n"
+                              "       demefg oracle CASE [--set NAME=VALUE]... [--out DIR]\n"
+                              "       demefg report [--out DIR] [--quick]\n"
+                              "       demefg bench [--filter REGEX]\n";
+
+int list() {
+    std::cout << "cases:\n";
+    for (const auto& c : all_cases())
+        std::cout << "  " << c.name << "  " << c.summary << "\n";
+    std::cout << "studies (demefg report):\n";
+    for (const auto& s : all_studies())
+        std::cout << "  " << s.id << "  " << s.summary << "\n";
+    return 0;
+}
+
+std::string value_after(const std::vector<std::string>& args, std::size_t& i) {
+    if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
+    return args[++i];
+}
+
+int run_case(const std::vector<std::string>& args, bool oracle) {
+    if (args.size() < 2) throw UsageError(std::string("missing CASE\n") + usage);
+    const CaseInfo& info = find_case(args[1]);
+    Parameters params = info.parameters();
+    std::string out = "out/" + info.name + (oracle ? "-oracle" : "");
+    RunOptions options;
+    for (std::size_t i = 2; i < args.size(); ++i) {
+        if (args[i] == "--set")
+            params.set(value_after(args, i));
+        else if (args[i] == "--out")
+            out = value_after(args, i);
+        else if (args[i] == "--vtk" && !oracle) {
+            const std::string v = value_after(args, i);
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            if (v.empty() || *end != '\0' || n <= 0)
+                throw UsageError("option --vtk = '" + v + "' is not a positive integer");
+            options.vtk_every = n;
+        } else
+            throw UsageError("unknown option '" + args[i] + "'");
+    }
+    options.out_dir = out;
+    // Echo what is run, so every log says it.
+    std::cout << "demefg " << (oracle ? "oracle " : "run ") << info.name << " -> " << out << "\n";
+    const CaseResult result = oracle ? info.oracle(params) : info.run(params, options);
+    write_result(out, info.name, params, result);
+    std::cout << summary_text(info.name, params, result);
+    return 0;
+}
+
+int report(const std::vector<std::string>& args) {
+    demefg::reports::ReportOptions options;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "--out")
+            options.out_dir = value_after(args, i);
+        else if (args[i] == "--quick")
+            options.quick = true;
+        else
+            throw UsageError("unknown option '" + args[i] + "'");
+    }
+    return demefg::reports::write_report(options) ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        if (args.empty()) throw UsageError(std::string("missing command\n") + usage);
+        const std::string& command = args[0];
+        if (command == "list") return list();
+        if (command == "run") return run_case(args, false);
+        if (command == "oracle") return run_case(args, true);
+        if (command == "report") return report(args);
+        if (command == "bench") return run_benchmarks(args);
+        if (command == "--help" || command == "help") {
+            std::cout << usage;
+            return 0;
+        }
+        throw UsageError("unknown command '" + command + "'\n" + usage);
+    } catch (const UsageError& e) {
+        std::cerr << "demefg: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "demefg: error: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,163 @@
+#include "cases/framework/parameters.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace demefg::cases {
+
+bool Range::contains(double x) const {
+    if (std::isnan(x)) return false;
+    const bool above = lower_closed ? x >= lower : x > lower;
+    const bool below = upper_closed ? x <= upper : x < upper;
+    return above && below;
+}
+
+std::string Range::describe() const {
+    auto end = [](double v) {
+        return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : format_number(v);
+    };
+    return std::string(lower_closed ? "[" : "(") + end(lower) + ", " + end(upper) +
+           (upper_closed ? "]" : ")");
+}
+
+Range positive() {
+    return Range{0.0, std::numeric_limits<double>::infinity(), false, false};
+}
+Range non_negative() {
+    return Range{0.0, std::numeric_limits<double>::infinity(), true, false};
+}
+Range closed(double lower, double upper) {
+    return Range{lower, upper, true, true};
+}
+Range half_open(double lower, double upper) {
+    return Range{lower, upper, true, false};
+}
+
+ParameterSpec number(std::string name, std::string unit, std::optional<double> default_value,
+                     Range range, std::string description) {
+    ParameterSpec s;
+    s.name = std::move(name);
+    s.unit = std::move(unit);
+    s.default_number = default_value;
+    s.range = range;
+    s.description = std::move(description);
+    return s;
+}
+
+ParameterSpec choice(std::string name, std::vector<std::string> choices, std::string default_value,
+                     std::string description) {
+    ParameterSpec s;
+    s.name = std::move(name);
+    s.is_choice = true;
+    s.choices = std::move(choices);
+    s.default_choice = std::move(default_value);
+    s.description = std::move(description);
+    return s;
+}
+
+std::string format_number(double x) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, r.ptr);
+}
+
+Parameters::Parameters(std::string case_name, std::vector<ParameterSpec> specs)
+    : case_name_(std::move(case_name)), specs_(std::move(specs)) {
+    for (const auto& s : specs_) {
+        if (s.is_choice)
+            choices_[s.name] = s.default_choice;
+        else if (s.default_number)
+            numbers_[s.name] = *s.default_number;
+    }
+}
+
+const ParameterSpec& Parameters::spec(const std::string& name) const {
+    for (const auto& s : specs_)
+        if (s.name == name) return s;
+    std::string known;
+    for (const auto& s : specs_)
+        known += (known.empty() ? "" : ", ") + s.name;
+    throw UsageError("unknown parameter '" + name + "' for case " + case_name_ +
+                     " (known: " + known + ")");
+}
+
+void Parameters::set(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw UsageError("malformed setting '" + assignment + "': expected NAME=VALUE");
+    set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+void Parameters::set(const std::string& name, const std::string& value) {
+    const ParameterSpec& s = spec(name);
+    if (s.is_choice) {
+        for (const auto& c : s.choices)
+            if (c == value) {
+                choices_[name] = value;
+                given_[name] = true;
+                return;
+            }
+        std::string allowed;
+        for (const auto& c : s.choices)
+            allowed += (allowed.empty() ? "" : "|") + c;
+        throw UsageError("parameter " + name + " = '" + value + "' is not one of " + allowed);
+    }
+    // A number: the whole text must parse (strtod accepts 1e-3, 2.5, inf is refused below).
+    const char* begin = value.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(begin, &end);
+    if (value.empty() || end != begin + value.size() || errno == ERANGE || !std::isfinite(x))
+        throw UsageError("parameter " + name + " = '" + value +
+                         "' is not a finite number (allowed range " + s.range.describe() +
+                         (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit) + ")");
+    if (!s.range.contains(x))
+        throw UsageError("parameter " + name + " = " + value + " is outside its allowed range " +
+                         s.range.describe() +
+                         (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));
+    numbers_[name] = x;
+    given_[name] = true;
+}
+
+double Parameters::number(const std::string& name) const {
+    spec(name);
+    const auto it = numbers_.find(name);
+    if (it == numbers_.end()) throw UsageError("parameter " + name + " must be set");
+    return it->second;
+}
+
+std::optional<double> Parameters::optional_number(const std::string& name) const {
+    spec(name);
+    const auto it = numbers_.find(name);
+    if (it == numbers_.end()) return std::nullopt;
+    return it->second;
+}
+
+const std::string& Parameters::choice(const std::string& name) const {
+    spec(name);
+    return choices_.at(name);
+}
+
+bool Parameters::given(const std::string& name) const {
+    spec(name);
+    const auto it = given_.find(name);
+    return it != given_.end() && it->second;
+}
+
+void Parameters::reject(const std::string& name, const std::string& allowed,
+                        const std::string& why) const {
+    throw UsageError("parameter " + name + " = " + text(name) + " is outside " + allowed +
+                     (why.empty() ? "" : " (" + why + ")"));
+}
+
+std::string Parameters::text(const std::string& name) const {
+    const ParameterSpec& s = spec(name);
+    if (s.is_choice) return choices_.at(name);
+    const auto it = numbers_.find(name);
+    return it == numbers_.end() ? "unset" : format_number(it->second);
+}
+
+} // namespace demefg::cases

@@ -1,0 +1,112 @@
+#include "cases/framework/result_writer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace demefg::cases {
+
+std::optional<double> CaseResult::get(const std::string& name) const {
+    for (const auto& [n, v] : outputs)
+        if (n == name) return v;
+    throw std::invalid_argument("no output named " + name);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out) throw std::runtime_error("cannot write " + tmp);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+static std::string cell_text(const Cell& c) {
+    if (const double* d = std::get_if<double>(&c)) return format_number(*d);
+    if (const long long* i = std::get_if<long long>(&c)) return std::to_string(*i);
+    const std::string& s = std::get<std::string>(c);
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s)
+        q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+}
+
+std::string to_csv(const Table& table) {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < table.columns.size(); ++i)
+        out << (i ? "," : "") << cell_text(table.columns[i]);
+    out << "\n";
+    for (const auto& row : table.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i)
+            out << (i ? "," : "") << cell_text(row[i]);
+        out << "\n";
+    }
+    return out.str();
+}
+
+void write_result(const std::string& dir, const std::string& case_name, const Parameters& params,
+                  const CaseResult& result) {
+    std::filesystem::create_directories(dir);
+    nlohmann::ordered_json j;
+    j["case"] = case_name;
+    j["engine"] = result.engine;
+    nlohmann::ordered_json p = nlohmann::ordered_json::object();
+    for (const auto& s : params.specs()) {
+        if (s.is_choice)
+            p[s.name] = params.choice(s.name);
+        else if (auto v = params.optional_number(s.name))
+            p[s.name] = *v;
+        else
+            p[s.name] = nullptr;
+    }
+    j["parameters"] = p;
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : result.outputs) {
+        if (value)
+            o[name] = *value;
+        else
+            o[name] = nullptr;
+    }
+    j["outputs"] = o;
+    nlohmann::ordered_json series = nlohmann::ordered_json::object();
+    for (const auto& t : result.series)
+        series[t.name] = t.name + ".csv";
+    j["series"] = series;
+    j["notes"] = result.notes;
+    j["wall_seconds"] = result.wall_seconds;
+    // Series first, result.json last: a result.json on disk means the run completed.
+    for (const auto& t : result.series)
+        write_file_atomically((std::filesystem::path(dir) / (t.name + ".csv")).string(), to_csv(t));
+    write_file_atomically((std::filesystem::path(dir) / "result.json").string(), j.dump(2) + "\n");
+}
+
+std::string summary_text(const std::string& case_name, const Parameters& params,
+                         const CaseResult& result) {
+    std::ostringstream out;
+    out << case_name << " (" << result.engine << ")\n  parameters:";
+    int k = 0;
+    for (const auto& s : params.specs()) {
+        out << (k++ % 4 == 0 ? "\n    " : "  ") << s.name << "=" << params.text(s.name);
+    }
+    out << "\n  outputs:\n";
+    for (const auto& [name, value] : result.outputs) {
+        char buf[64];
+        if (value) std::snprintf(buf, sizeof buf, "%.10g", *value);
+        out << "    " << name << " = " << (value ? std::string(buf) : std::string("n/a")) << "\n";
+    }
+    for (const auto& n : result.notes)
+        out << "  note: " << n << "\n";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", result.wall_seconds);
+    out << "  wall time: " << buf << " s\n";
+    return out.str();
+}
+
+} // namespace demefg::cases

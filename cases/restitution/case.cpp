@@ -1,0 +1,470 @@
+// ============================================================================================
+// Case `restitution` — thesis §4.2.2, Fig. 4-5 (damping-ratio calibration by drop tests)
+// --------------------------------------------------------------------------------------------
+// Experiment: a bead of radius r = 5 mm (density 1300 or 2600 kg/m^3) is released with its
+//   centre at H = 340 mm above a rigid base, bounces once, and rises to a centre height h.
+//   The contact is a spring (linear, or Hertz in PFC form) with a viscous dashpot of critical
+//   damping ratio zeta (or a stiffness-proportional dashpot), `full` or `no_tension`.
+//
+//        o  <- centre at H, at rest            y
+//        |                                     ^
+//        v  falls H - r, speed V               |
+//   =====O===== rigid base (plane; a segment in 2D)
+//
+// Oracle: the one-contact ODE m delta'' = m g - F(delta, delta') integrated by SUNDIALS CVODE
+//   to rtol 1e-12 with root functions for the end of contact (oracles/contact_ode.hpp); with
+//   g = 0 the closed forms: Kawaguchi et al. (1992) e = exp(-zeta pi / sqrt(1 - zeta^2))
+//   (thesis eq. 4.1) for linear `full`, Schwager & Poeschel (2007) for linear `no_tension`,
+//   Antypov & Elliott (2011) for Hertz + viscous `full`.
+// Compared: restitution_coefficient e = |normal velocity out / in| (a velocity ratio),
+//   rebound_height_ratio (h - r)/(H - r) (= e^2 when the contact ends at zero overlap),
+//   contact_duration, max_overlap, max_normal_force; energy_balance_error of the kernel's
+//   ledger. Error model: the central-difference step samples a force that switches on at
+//   the touch and (with a dashpot) jumps, so e converges at first order in dt for damped
+//   contacts and at second order for elastic ones; the studies measure the order.
+// Labels: verification (restitution studies), stress (bad input, stability).
+// Sample runs:
+//   demefg run restitution
+//   demefg run restitution --set model=hertz --set shear_modulus=3e10 --set poisson_ratio=0.3
+//   demefg oracle restitution --set damping_ratio=0.5 --set tension=no_tension --out out/o
+// ============================================================================================
+#include "cases/restitution/case.hpp"
+
+#include "oracles/contact/contact_ode.hpp"
+#include "oracles/contact/restitution_closed_form.hpp"
+
+#include "dem/contact_duration.hpp"
+#include "dem/contact_parameters.hpp"
+#include "dem/normal_law.hpp"
+#include "dem/solver.hpp"
+#include "dem/vtk_writer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace demefg::cases {
+
+Parameters restitution_parameters() {
+    return Parameters(
+        "restitution",
+        {
+            choice("dimension", {"3", "2"}, "3", "3: sphere on a plane; 2: disc on a segment"),
+            number("radius", "m", 0.005, positive(), "bead radius r"),
+            number("density", "kg/m^3", 2600.0, positive(), "bead density"),
+            number("drop_height", "m", 0.34, positive(),
+                   "release height H of the centre above the base (ignored with impact_velocity)"),
+            number("impact_velocity", "m/s", std::nullopt, positive(),
+                   "approach speed V at first touch (overrides drop_height)"),
+            number("gravity", "m/s^2", 9.81, non_negative(), "gravitational acceleration g"),
+            choice("model", {"linear", "hertz"}, "linear", "normal spring"),
+            number("normal_stiffness", "N/m", std::nullopt, positive(),
+                   "linear contact stiffness k_n (alternative to effective_modulus)"),
+            number("effective_modulus", "Pa", 1e7, positive(),
+                   "linear: PFC deformability k_n = A E/L (A = pi r^2 or 2 r t, L = r)"),
+            number("shear_modulus", "Pa", 3e7, positive(), "hertz: shear modulus G"),
+            number("poisson_ratio", "-", 0.5, Range{-1.0, 0.5, false, true},
+                   "hertz: Poisson's ratio nu (0.5, incompressible, is valid)"),
+            choice("dashpot", {"viscous", "stiffness_proportional"}, "viscous",
+                   "viscous: c = 2 zeta sqrt(m k); stiffness_proportional: c = beta k"),
+            number("damping_ratio", "-", 0.1, non_negative(), "viscous: critical damping ratio"),
+            number("stiffness_damping", "s", 0.0, non_negative(),
+                   "stiffness_proportional: beta in c = beta k"),
+            choice("dashpot_stiffness", {"tangent", "secant"}, "tangent",
+                   "hertz: stiffness the viscous dashpot sees, 1.5 k_H d^0.5 or k_H d^0.5"),
+            choice("tension", {"full", "no_tension"}, "full",
+                   "full: dashpot may pull, contact ends at zero overlap; no_tension: F >= 0"),
+            number("dt_fraction", "-", 0.01, Range{0.0, 1.0, false, true},
+                   "time step as a fraction of the contact duration estimate"),
+            number("thickness", "m", 1.0, positive(), "2D: disc thickness (mass per thickness)"),
+        });
+}
+
+namespace {
+
+// The largest damping ratio for which a `full` contact ends at zero overlap: linear
+// zeta < 1 (Kawaguchi); Hertz with Tsuji alpha < sqrt(5) (Antypov & Elliott 2011), i.e.
+// zeta < sqrt(5/6) (tangent, alpha = sqrt(6) zeta) or sqrt(5)/2 (secant, alpha = 2 zeta).
+double full_tension_damping_limit(SpringModel spring, bool secant) {
+    if (spring == SpringModel::linear) return 1.0;
+    return secant ? std::sqrt(5.0) / 2.0 : std::sqrt(5.0 / 6.0);
+}
+
+// Tangent stiffness and damping coefficient at overlap delta, for the a-priori step limit.
+void stiffness_and_damping(const RestitutionSetup& s, double overlap, double& k, double& c) {
+    const double k_secant =
+        s.spring == SpringModel::linear ? s.stiffness : s.stiffness * std::sqrt(overlap);
+    k = s.spring == SpringModel::linear ? s.stiffness : 1.5 * k_secant;
+    if (s.dashpot == DashpotModel::stiffness_proportional)
+        c = s.stiffness_damping * k;
+    else
+        c = 2.0 * s.damping_ratio * std::sqrt(s.mass * (s.secant_dashpot ? k_secant : k));
+}
+
+} // namespace
+
+RestitutionSetup restitution_setup(const Parameters& p) {
+    RestitutionSetup s;
+    s.dimension = p.choice("dimension") == "2" ? 2 : 3;
+    s.radius = p.number("radius");
+    s.density = p.number("density");
+    s.thickness = p.number("thickness");
+    s.gravity = p.number("gravity");
+    s.mass = s.dimension == 3 ? dem::particle_mass<3>(s.density, s.radius)
+                              : dem::particle_mass<2>(s.density, s.radius, s.thickness);
+    if (auto v = p.optional_number("impact_velocity")) {
+        s.impact_speed = *v;
+        s.fall_height = s.gravity > 0 ? s.impact_speed * s.impact_speed / (2.0 * s.gravity) : 0.0;
+    } else {
+        const double h = p.number("drop_height");
+        if (!(h > s.radius))
+            p.reject("drop_height", "(radius = " + format_number(s.radius) + ", inf) m",
+                     "the centre must start above the base");
+        if (!(s.gravity > 0))
+            p.reject("gravity", "(0, inf) m/s^2", "a drop needs gravity; or set impact_velocity");
+        s.fall_height = h - s.radius;
+        s.impact_speed = std::sqrt(2.0 * s.gravity * s.fall_height);
+    }
+
+    s.spring = p.choice("model") == "hertz" ? SpringModel::hertz : SpringModel::linear;
+    if (s.spring == SpringModel::linear) {
+        if (p.given("normal_stiffness") && p.given("effective_modulus"))
+            throw UsageError("parameters normal_stiffness and effective_modulus are both set: "
+                             "give one of them");
+        if (auto k = p.optional_number("normal_stiffness"))
+            s.stiffness = *k;
+        else // PFC deformability against a wall: L = r, A = pi r^2 (3D) or 2 r t (2D).
+            s.stiffness = s.dimension == 3
+                              ? dem::linear_stiffness_from_modulus<3>(p.number("effective_modulus"),
+                                                                      s.radius, s.radius)
+                              : dem::linear_stiffness_from_modulus<2>(
+                                    p.number("effective_modulus"), s.radius, s.radius, s.thickness);
+    } else {
+        s.stiffness = dem::hertz_stiffness_pfc(p.number("shear_modulus"), p.number("poisson_ratio"),
+                                               dem::hertz_radius_pfc(s.radius, dem::rigid));
+    }
+
+    s.dashpot = p.choice("dashpot") == "stiffness_proportional"
+                    ? DashpotModel::stiffness_proportional
+                    : DashpotModel::viscous;
+    s.damping_ratio = p.number("damping_ratio");
+    s.stiffness_damping = p.number("stiffness_damping");
+    s.secant_dashpot = p.choice("dashpot_stiffness") == "secant";
+    s.no_tension = p.choice("tension") == "no_tension";
+    if (s.dashpot == DashpotModel::viscous && !s.no_tension) {
+        const double limit = full_tension_damping_limit(s.spring, s.secant_dashpot);
+        if (!(s.damping_ratio < limit))
+            p.reject("damping_ratio", "[0, " + format_number(limit) + ")",
+                     "with tension=full the contact never separates above it; "
+                     "use tension=no_tension");
+    }
+    if (s.dashpot == DashpotModel::stiffness_proportional && s.spring == SpringModel::linear &&
+        !s.no_tension) {
+        const double zeta = 0.5 * s.stiffness_damping * std::sqrt(s.stiffness / s.mass);
+        if (!(zeta < 1.0))
+            p.reject("stiffness_damping",
+                     "[0, " + format_number(2.0 / std::sqrt(s.stiffness / s.mass)) + ") s",
+                     "beta omega / 2 is the damping ratio; with tension=full it must be < 1");
+    }
+
+    // The elastic peak overlap (an upper bound of the damped one): beyond half the radius a
+    // rigid-particle contact model no longer describes the impact, and the kernel would stop.
+    const double elastic_peak = s.spring == SpringModel::linear
+                                    ? s.impact_speed * std::sqrt(s.mass / s.stiffness)
+                                    : dem::hertz_peak_overlap(s.stiffness, s.mass, s.impact_speed);
+    if (elastic_peak > 0.5 * s.radius) {
+        const std::string name =
+            s.spring == SpringModel::hertz
+                ? "shear_modulus"
+                : (p.given("normal_stiffness") ? "normal_stiffness" : "effective_modulus");
+        p.reject(name, "the stiffnesses that keep the peak overlap below radius/2",
+                 "the elastic peak overlap " + format_number(elastic_peak) + " m exceeds " +
+                     format_number(0.5 * s.radius) + " m; stiffen the contact or lower the drop");
+    }
+
+    s.contact_duration_estimate =
+        s.spring == SpringModel::linear
+            ? dem::linear_contact_duration(s.stiffness, s.mass)
+            : dem::hertz_contact_duration(s.stiffness, s.mass, s.impact_speed);
+    s.dt = p.number("dt_fraction") * s.contact_duration_estimate;
+
+    // A-priori stable limit at the largest stiffness the contact reaches (the elastic peak
+    // overlap bounds the damped one; the kernel checks every step as well).
+    const double peak = s.spring == SpringModel::linear
+                            ? 0.0
+                            : dem::hertz_peak_overlap(s.stiffness, s.mass, s.impact_speed);
+    double k = 0, c = 0;
+    stiffness_and_damping(s, peak, k, c);
+    s.stable_dt = dem::critical_time_step(k, c, s.mass);
+    if (!(s.dt < s.stable_dt))
+        p.reject("dt_fraction",
+                 "(0, " + format_number(s.stable_dt / s.contact_duration_estimate) + ")",
+                 "dt = " + format_number(s.dt) + " s is above the central-difference limit " +
+                     format_number(s.stable_dt) + " s");
+    return s;
+}
+
+namespace {
+
+// Call f with the normal law of the set-up, so the step loop is compiled for it.
+template <class F> RestitutionMeasurement with_normal_law(const RestitutionSetup& s, F&& f) {
+    using namespace dem;
+    const TensionPolicy tension = s.no_tension ? TensionPolicy::no_tension : TensionPolicy::full;
+    auto with_spring = [&](auto spring) {
+        using Spring = decltype(spring);
+        if (s.dashpot == DashpotModel::stiffness_proportional)
+            return f(NormalLaw<Spring, StiffnessProportionalDashpot>{
+                spring, {s.stiffness_damping}, tension});
+        if (s.damping_ratio == 0.0) // elastic: no dashpot is evaluated at all
+            return f(NormalLaw<Spring, NoDashpot>{spring, {}, tension});
+        return f(NormalLaw<Spring, ViscousDashpot>{
+            spring,
+            {s.damping_ratio,
+             s.secant_dashpot ? DashpotStiffness::secant : DashpotStiffness::tangent},
+            tension});
+    };
+    if (s.spring == SpringModel::linear) return with_spring(LinearSpring{s.stiffness});
+    return with_spring(HertzSpring{s.stiffness});
+}
+
+// The drop: start a few steps above the base with the free-fall speed it has there, step
+// until the contact ends, and read e, the duration, the peaks and the ledger off the run.
+//
+// Between two levels t_{n-1} and t_n the leapfrog moves the bead in free flight (the forces
+// act at the levels only), v(t) = v^{n-1/2} - g (t - t_{n-1/2}); the touch and the end of
+// contact are interpolated inside such a step, so the measured speeds are those of the
+// discrete trajectory at the events and the error of e is the integrator's, not the
+// sampling of the events.
+template <int D, class Law>
+RestitutionMeasurement drop(const RestitutionSetup& s, const Law& law, const DemControls& ctl,
+                            Table* history) {
+    using demefg::Vec;
+    const auto clock_start = std::chrono::steady_clock::now();
+    const double V = s.impact_speed, g = s.gravity, dt = s.dt, r = s.radius;
+    // Start so that the touch falls exactly half-way between two levels (t_in = 3.5 dt):
+    // the phase of the touch inside a step is then the same for every dt, and convergence
+    // sweeps see the integrator's error rather than a phase that jumps with dt (the spread
+    // over phases is measured in the dt-convergence study). Speed at the touch is V.
+    const double t_touch = (3.0 + ctl.touch_phase) * dt;
+    const double gap = V * t_touch - 0.5 * g * t_touch * t_touch;
+    const double start_speed = V - g * t_touch;
+    if (!(gap > 0.0 && start_speed >= 0.0))
+        throw UsageError("impact_velocity = " + format_number(V) +
+                         " m/s is too small for the time step (it must exceed 3.5 g dt = " +
+                         format_number(3.5 * g * dt) + " m/s)");
+
+    dem::Scene<D> scene;
+    scene.thickness = s.thickness;
+    const Vec<D> up = Vec<D>::Unit(D - 1);
+    scene.gravity = -g * up;
+    scene.particles.add((r + gap) * up, -start_speed * up, r, s.mass);
+    if constexpr (D == 2)
+        scene.segments.push_back({Vec<2>(-1.0, 0.0), Vec<2>(1.0, 0.0)});
+    else
+        scene.planes.push_back({Vec<D>::Zero(), up});
+
+    dem::SolverOptions options;
+    options.dt = dt;
+    options.stability_guard = ctl.stability_guard;
+    dem::Solver<D, Law> solver(scene, law, options);
+    const auto& position = scene.particles.position[0];
+    const auto& velocity = scene.particles.velocity[0];
+
+    auto write_snapshot = [&](long n) {
+        if (ctl.vtk_every > 0 && n % ctl.vtk_every == 0)
+            dem::write_vtp<D>(
+                (std::filesystem::path(ctl.vtk_dir) / ("restitution_" + std::to_string(n) + ".vtp"))
+                    .string(),
+                scene.particles);
+    };
+
+    RestitutionMeasurement m;
+    bool touched = false;
+    double t_in = 0, v_in = 0, t_out = 0, v_out = 0, overlap_out = 0;
+    double previous_overlap = 0, previous_push = 0, energy_0 = 0, worst_energy = 0;
+    const double energy_ref = 0.5 * s.mass * V * V;
+    const long max_steps = 10 + long(100.0 * s.contact_duration_estimate / dt);
+    for (;;) {
+        if (solver.step_count() > max_steps)
+            throw BeadAtRest("the contact did not end within 100 contact durations: the bead "
+                             "came to rest on the base");
+        const double overlap = r - position.dot(up);   // level n
+        const double v_half_before = velocity.dot(up); // v^{n-1/2}
+        write_snapshot(solver.step_count());
+        solver.step(); // forces and ledger at level n; velocity v^{n+1/2}; position x^{n+1}
+        const long n = solver.step_count() - 1;
+        const double t_n = solver.force_time();
+        const auto& contacts = solver.contacts();
+        const bool in_contact = !contacts.empty();
+        // The force spring + dashpot would give without the clamp: its zero crossing ends a
+        // `no_tension` contact.
+        const double push = in_contact
+                                ? contacts[0].force.spring + contacts[0].force.damping_coefficient *
+                                                                 contacts[0].overlap_rate
+                                : 0.0;
+        if (n == 0) energy_0 = solver.energy().total();
+        // Energy relative to the touch point: kinetic + strain - m g delta. Below zero the
+        // bead cannot get back to zero overlap: gravity holds it on the base.
+        const auto& ledger = solver.energy();
+        if (touched && ledger.kinetic + ledger.strain - s.mass * g * overlap < 0.0)
+            throw BeadAtRest("the bead comes to rest on the base at t = " + format_number(t_n) +
+                             " s (its energy relative to the touch point is used up)");
+        worst_energy = std::max(worst_energy, std::abs(solver.energy().total() - energy_0));
+        const double t_half_before = t_n - 0.5 * dt; // v^{n-1/2} holds on (t_{n-1}, t_n)
+        if (history && (touched || in_contact))
+            history->add_row({t_n, overlap, in_contact ? contacts[0].force.total : 0.0,
+                              0.5 * (v_half_before + velocity.dot(up))});
+        if (!touched) {
+            if (in_contact) {
+                touched = true;
+                const double frac = -previous_overlap / (overlap - previous_overlap);
+                t_in = t_n - dt + frac * dt;
+                v_in = -(v_half_before - g * (t_in - t_half_before));
+            }
+        } else if (!in_contact) { // overlap back to zero between t_{n-1} and t_n
+            const double frac = previous_overlap / (previous_overlap - overlap);
+            t_out = t_n - dt + frac * dt;
+            v_out = v_half_before - g * (t_out - t_half_before);
+            overlap_out = 0.0;
+            break;
+        } else if (s.no_tension && push <= 0.0) { // the force reached zero
+            const double frac = previous_push / (previous_push - push);
+            t_out = t_n - dt + frac * dt;
+            v_out = v_half_before - g * (t_out - t_half_before);
+            overlap_out = previous_overlap + frac * (overlap - previous_overlap);
+            break;
+        }
+        if (in_contact) {
+            m.max_overlap = std::max(m.max_overlap, overlap);
+            m.max_normal_force = std::max(m.max_normal_force, contacts[0].force.total);
+        }
+        previous_overlap = overlap;
+        previous_push = push;
+    }
+    m.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    m.steps = solver.step_count();
+    m.restitution_coefficient = v_out / v_in;
+    m.contact_duration = t_out - t_in;
+    m.rebound_height_ratio = g > 0 ? (v_out * v_out / (2.0 * g) - overlap_out) / s.fall_height
+                                   : m.restitution_coefficient * m.restitution_coefficient;
+    m.energy_balance_error = worst_energy / energy_ref;
+    return m;
+}
+
+} // namespace
+
+} // namespace demefg::cases
+
+namespace demefg::cases {
+
+RestitutionMeasurement run_restitution_dem(const RestitutionSetup& setup,
+                                           const DemControls& controls, Table* history) {
+    if (history) {
+        history->name = "contact_history";
+        history->columns = {"time [s]", "overlap [m]", "normal_force [N]", "normal_velocity [m/s]"};
+    }
+    return with_normal_law(setup, [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        return setup.dimension == 3 ? drop<3, Law>(setup, law, controls, history)
+                                    : drop<2, Law>(setup, law, controls, history);
+    });
+}
+
+RestitutionMeasurement run_restitution_oracle(const RestitutionSetup& s,
+                                              double relative_tolerance) {
+    using namespace oracle;
+    ContactOdeInput in;
+    in.spring = s.spring == SpringModel::linear ? OdeSpring::linear : OdeSpring::hertz;
+    in.stiffness = s.stiffness;
+    in.dashpot = s.dashpot == DashpotModel::viscous ? OdeDashpot::viscous
+                                                    : OdeDashpot::stiffness_proportional;
+    in.damping = s.dashpot == DashpotModel::viscous ? s.damping_ratio : s.stiffness_damping;
+    in.dashpot_stiffness =
+        s.secant_dashpot ? OdeDashpotStiffness::secant : OdeDashpotStiffness::tangent;
+    in.tension = s.no_tension ? OdeTension::no_tension : OdeTension::full;
+    in.mass = s.mass;
+    in.impact_speed = s.impact_speed;
+    in.gravity = s.gravity;
+    in.relative_tolerance = relative_tolerance;
+    const auto clock_start = std::chrono::steady_clock::now();
+    const ContactOdeResult r = solve_contact_ode(in);
+    RestitutionMeasurement m;
+    m.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    m.restitution_coefficient = r.restitution_coefficient;
+    m.contact_duration = r.contact_duration;
+    m.max_overlap = r.max_overlap;
+    m.max_normal_force = r.max_normal_force;
+    m.rebound_height_ratio =
+        s.gravity > 0
+            ? (r.end_speed * r.end_speed / (2.0 * s.gravity) - r.end_overlap) / s.fall_height
+            : r.restitution_coefficient * r.restitution_coefficient;
+    m.steps = r.steps;
+    return m;
+}
+
+std::optional<double> restitution_closed_form(const RestitutionSetup& s) {
+    if (s.gravity != 0.0 || s.dashpot != DashpotModel::viscous) return std::nullopt;
+    if (s.spring == SpringModel::linear)
+        return s.no_tension ? oracle::linear_no_tension_restitution(s.damping_ratio)
+                            : oracle::kawaguchi_restitution(s.damping_ratio);
+    const double alpha = (s.secant_dashpot ? 2.0 : std::sqrt(6.0)) * s.damping_ratio;
+    return s.no_tension ? oracle::hertz_no_tension_restitution(alpha)
+                        : oracle::antypov_elliott_restitution(alpha);
+}
+
+namespace {
+
+CaseResult to_case_result(const std::string& engine, const RestitutionMeasurement& m) {
+    CaseResult r;
+    r.engine = engine;
+    r.output("restitution_coefficient", m.restitution_coefficient);
+    r.output("rebound_height_ratio", m.rebound_height_ratio);
+    r.output("contact_duration", m.contact_duration);
+    r.output("max_overlap", m.max_overlap);
+    r.output("max_normal_force", m.max_normal_force);
+    r.output("energy_balance_error", m.energy_balance_error);
+    r.wall_seconds = m.wall_seconds;
+    return r;
+}
+
+} // namespace
+
+CaseInfo restitution_case_info() {
+    CaseInfo info;
+    info.name = "restitution";
+    info.summary = "bead dropped on a rigid base: restitution vs damping ratio (thesis §4.2.2, "
+                   "Fig. 4-5)";
+    info.parameters = restitution_parameters;
+    info.run = [](const Parameters& p, const RunOptions& o) {
+        const RestitutionSetup s = restitution_setup(p);
+        // Validated: only now may the run create its directory (for the snapshots).
+        if (o.vtk_every > 0) std::filesystem::create_directories(o.out_dir);
+        DemControls controls;
+        controls.record_history = true;
+        controls.vtk_every = o.vtk_every;
+        controls.vtk_dir = o.out_dir;
+        Table history;
+        const RestitutionMeasurement m = run_restitution_dem(s, controls, &history);
+        CaseResult r = to_case_result("dem", m);
+        r.output("time_step", s.dt);
+        r.output("stable_time_step", s.stable_dt);
+        r.output("steps", double(m.steps));
+        r.series.push_back(std::move(history));
+        return r;
+    };
+    info.oracle = [](const Parameters& p) {
+        const RestitutionSetup s = restitution_setup(p);
+        const RestitutionMeasurement m = run_restitution_oracle(s);
+        CaseResult r = to_case_result("oracle", m);
+        r.output("closed_form_restitution", restitution_closed_form(s));
+        r.notes.push_back("one-contact ODE by CVODE (rtol 1e-12); energy_balance_error is not "
+                          "defined for the oracle; closed_form_restitution is given for g = 0");
+        return r;
+    };
+    return info;
+}
+
+} // namespace demefg::cases

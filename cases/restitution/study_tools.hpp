@@ -1,0 +1,87 @@
+// Shared pieces of the restitution studies: parameter sets in the user's own names, the
+// contact laws compared, and the thesis's material sets (§4.2.2).
+#pragma once
+
+#include "cases/framework/parameters.hpp"
+#include "cases/framework/study.hpp"
+#include "cases/restitution/case.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace demefg::cases::restitution_tools {
+
+using Settings = std::vector<std::pair<std::string, std::string>>;
+
+/// The case's parameters with the given NAME=VALUE settings applied (validated as from the
+/// command line).
+inline Parameters with(const Settings& settings) {
+    Parameters p = restitution_parameters();
+    for (const auto& [name, value] : settings)
+        p.set(name, value);
+    return p;
+}
+
+inline Settings join(Settings a, const Settings& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+struct Law {
+    std::string label;
+    Settings settings;
+    bool hertz;
+};
+
+/// The four normal laws of Fig. 4-5's comparison (viscous dashpot, tangent stiffness).
+inline std::vector<Law> laws() {
+    return {{"linear full", {{"model", "linear"}, {"tension", "full"}}, false},
+            {"linear no_tension", {{"model", "linear"}, {"tension", "no_tension"}}, false},
+            {"hertz full", {{"model", "hertz"}, {"tension", "full"}}, true},
+            {"hertz no_tension", {{"model", "hertz"}, {"tension", "no_tension"}}, true}};
+}
+
+struct Material {
+    std::string label;
+    Settings settings;
+};
+
+/// The thesis's material sets: linear E = 1e7, 1e9 Pa; Hertz G = 3e7 Pa nu = 0.5 and
+/// G = 3e10 Pa nu = 0.3; densities 1300 and 2600 kg/m^3.
+inline std::vector<Material> materials(bool hertz) {
+    std::vector<Material> out;
+    for (const char* rho : {"1300", "2600"}) {
+        if (!hertz) {
+            for (const char* E : {"1e7", "1e9"})
+                out.push_back({std::string("E=") + E + " rho=" + rho,
+                               {{"effective_modulus", E}, {"density", rho}}});
+        } else {
+            out.push_back({std::string("G=3e7 nu=0.5 rho=") + rho,
+                           {{"shear_modulus", "3e7"}, {"poisson_ratio", "0.5"}, {"density", rho}}});
+            out.push_back(
+                {std::string("G=3e10 nu=0.3 rho=") + rho,
+                 {{"shear_modulus", "3e10"}, {"poisson_ratio", "0.3"}, {"density", rho}}});
+        }
+    }
+    return out;
+}
+
+/// omega dt per unit dt_fraction: pi for the linear spring (dt = f pi sqrt(m/k)); for Hertz
+/// the tangent frequency at the elastic peak overlap times the Hertz duration,
+/// sqrt(1.875) * 2.9432 = 4.03 (from (1/2) m V^2 = (2/5) k_H delta_max^(5/2)).
+inline double omega_dt_per_fraction(bool hertz) {
+    return hertz ? 4.03 : 3.141592653589793;
+}
+
+/// Error bound of the restitution coefficient at dt_fraction f: the lagged dashpot (a
+/// first-order term zeta omega dt on both the approach and the rebound, e + 1) and the
+/// sampling of the spring at the touch and the end of contact ((omega dt)^2).
+inline double restitution_error_bound(double zeta, double e, double f, bool hertz) {
+    const double w = omega_dt_per_fraction(hertz) * f;
+    return zeta * w * (1.0 + e) + w * w;
+}
+
+} // namespace demefg::cases::restitution_tools

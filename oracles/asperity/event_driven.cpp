@@ -1,0 +1,569 @@
+// Event-driven hard-disc motion on an asperity surface; see oracles/asperity/event_driven.hpp.
+#include "oracles/asperity/event_driven.hpp"
+
+#include "oracles/common/argument_checks.hpp"
+#include "oracles/common/cvode_session.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace demefg::oracle {
+namespace {
+
+using namespace asperity_detail;
+using detail::format_number;
+
+// Integration and event settings, each with its reason.
+// atol = rtol * scale: positions scale with R = r + r_j, speeds with the speed scale.
+constexpr double touch_tolerance_factor = 100.0; // a support touches if |gap| <= 100 rtol R:
+                                                 // the root's state error is ~rtol R
+constexpr double slack_fraction = 1e-14;         // root slack of a touching support, in units of R
+constexpr double step_fraction = 0.1;            // max step: 1/10 of the time to cross a base disc
+                                      // radius, so no brief grazing contact is stepped over
+constexpr double slide_give_up = 1e3;  // a slide longer than 1e3 sqrt(R/g) has no event: bug
+constexpr long max_events = 5'000'000; // e < 1 ends every Zeno sequence far sooner
+constexpr long max_collisions_per_event = 1000; // sequential impulses in a valley converge
+                                                // geometrically; beyond this, plastic
+
+enum class Root { contact, substrate, lift_off, reversal, window, past_end };
+
+struct RootSpec {
+    Root kind;
+    int base;              ///< base disc for contact roots
+    double offset;         ///< subtracted so that a support touching at t0 starts at +slack
+    bool touching = false; ///< the support touches at t0
+};
+
+/// Everything the CVODE callbacks read for one continuous piece.
+struct Segment {
+    const AsperityInput* in = nullptr;
+    AsperityMode mode = AsperityMode::flight;
+    int base = -1;         ///< the disc slid on
+    double big_radius = 0; ///< R_j of the disc slid on
+    double x_lo = 0, x_hi = 0;
+    std::vector<RootSpec> roots;
+
+    Vec2 position(const double* y) const {
+        if (mode == AsperityMode::sliding) {
+            const double xj = in->surface.centre_x[std::size_t(base)];
+            return {xj + big_radius * std::cos(y[0]), big_radius * std::sin(y[0])};
+        }
+        if (mode == AsperityMode::substrate) return {y[0], in->radius};
+        return {y[0], y[1]};
+    }
+    Vec2 velocity(const double* y) const {
+        if (mode == AsperityMode::sliding)
+            return {-big_radius * y[1] * std::sin(y[0]), big_radius * y[1] * std::cos(y[0])};
+        if (mode == AsperityMode::substrate) return {y[1], 0.0};
+        return {y[2], y[3]};
+    }
+    double contact_function(int j, Vec2 p) const {
+        const double dx = p.x - in->surface.centre_x[std::size_t(j)];
+        const double big = in->radius + in->surface.radius[std::size_t(j)];
+        return dx * dx + p.y * p.y - big * big;
+    }
+};
+
+int rhs(double /*t*/, N_Vector y, N_Vector ydot, void* data) {
+    const auto& s = *static_cast<const Segment*>(data);
+    const double* u = N_VGetArrayPointer(y);
+    double* du = N_VGetArrayPointer(ydot);
+    if (s.mode == AsperityMode::sliding) {
+        du[0] = u[1];
+        du[1] = -s.in->gravity * std::cos(u[0]) / s.big_radius;
+    } else if (s.mode == AsperityMode::substrate) {
+        du[0] = u[1];
+        du[1] = 0.0;
+    } else {
+        du[0] = u[2];
+        du[1] = u[3];
+        du[2] = 0.0;
+        du[3] = -s.in->gravity;
+    }
+    return 0;
+}
+
+int roots(double /*t*/, N_Vector y, double* g, void* data) {
+    const auto& s = *static_cast<const Segment*>(data);
+    const double* u = N_VGetArrayPointer(y);
+    const Vec2 p = s.position(u);
+    const auto& xs = s.in->surface.centre_x;
+    for (std::size_t i = 0; i < s.roots.size(); ++i) {
+        const RootSpec& r = s.roots[i];
+        switch (r.kind) {
+        case Root::contact:
+            g[i] = s.contact_function(r.base, p) - r.offset;
+            break;
+        case Root::substrate:
+            g[i] = p.y - s.in->radius - r.offset;
+            break;
+        case Root::lift_off:
+            g[i] = s.in->gravity * std::sin(u[0]) - s.big_radius * u[1] * u[1] - r.offset;
+            break;
+        case Root::reversal:
+            g[i] = u[1];
+            break;
+        case Root::window:
+            g[i] = r.base == 0 ? p.x - s.x_lo : p.x - s.x_hi;
+            break;
+        case Root::past_end:
+            g[i] = r.base == 0 ? p.x - xs.front() : p.x - xs.back();
+            break;
+        }
+    }
+    return 0;
+}
+
+class EventDrivenSolver {
+  public:
+    explicit EventDrivenSolver(const AsperityInput& in) : in_(in) {
+        const auto& s = in.surface;
+        min_base_radius_ = *std::min_element(s.radius.begin(), s.radius.end());
+        max_base_radius_ = *std::max_element(s.radius.begin(), s.radius.end());
+        window_ = 2.0 * (s.centre_x.back() - s.centre_x.front()) / double(s.size() - 1);
+        speed_scale_ = std::max(std::hypot(in.start_vx, in.start_vy),
+                                std::sqrt(in.gravity * min_base_radius_));
+        t_ = 0.0;
+        p_ = {in.start_x, in.start_y};
+        v_ = {in.start_vx, in.start_vy};
+        result_.initial_energy = kinetic();
+        hit_.assign(s.size(), false);
+    }
+
+    AsperityResult run() {
+        if (in_.sample_interval > 0.0) {
+            record_sample(false);
+            advance_sample_clock();
+        }
+        resolve_contacts(); // the start may touch (it does: on top of the first base disc)
+        long events = 0;
+        while (mode_ != AsperityMode::rest && !ended_) {
+            if (++events > max_events)
+                throw std::runtime_error("asperity event-driven solver: more than " +
+                                         std::to_string(max_events) + " events without rest");
+            integrate_segment();
+        }
+        record_sample(true);
+        if (ended_) {
+            result_.time_to_rest = t_;
+            result_.energy_dissipated = dissipated_;
+            return std::move(result_);
+        }
+        result_.rest_x = p_.x;
+        result_.rest_y = p_.y;
+        result_.rest_valley = valley_of(in_.surface, p_.x);
+        result_.time_to_rest = t_;
+        result_.energy_dissipated = result_.initial_energy - potential();
+        return std::move(result_);
+    }
+
+  private:
+    double kinetic() const { return 0.5 * in_.mass * dot(v_, v_); }
+    double potential() const { return in_.mass * in_.gravity * (p_.y - in_.start_y); }
+    double big_radius(int j) const { return in_.radius + in_.surface.radius[std::size_t(j)]; }
+    double touch_tolerance(double big) const {
+        return touch_tolerance_factor * std::max(in_.relative_tolerance, 1e-13) * big;
+    }
+
+    void record_sample(bool force) {
+        if (!force && in_.sample_interval <= 0.0) return;
+        AsperitySample s;
+        s.time = t_;
+        s.x = p_.x;
+        s.y = p_.y;
+        s.vx = v_.x;
+        s.vy = v_.y;
+        s.mode = mode_;
+        s.base = mode_ == AsperityMode::sliding ? base_ : -1;
+        s.kinetic = kinetic();
+        s.potential = potential();
+        s.dissipated = dissipated_;
+        result_.samples.push_back(s);
+    }
+
+    /// The supports touching now: base discs within reach and the substrate.
+    std::vector<int> touching() const {
+        std::vector<int> out;
+        for (std::size_t j = 0; j < in_.surface.size(); ++j) {
+            const double big = big_radius(int(j));
+            if (std::abs(p_.x - in_.surface.centre_x[j]) > big) continue;
+            // 10 tolerances: a root is located within one slack (one tolerance) of the support
+            if (std::abs(base_gap(in_.surface, int(j), in_.radius, p_.x, p_.y)) <=
+                10.0 * touch_tolerance(big))
+                out.push_back(int(j));
+        }
+        if (std::abs(p_.y - in_.radius) <= 10.0 * touch_tolerance(in_.radius)) out.push_back(-1);
+        return out;
+    }
+
+    Vec2 support_normal(int j) const {
+        return j < 0 ? Vec2{0.0, 1.0} : base_normal(in_.surface, j, p_.x, p_.y);
+    }
+
+    void add_collision(int j, double vn) {
+        AsperityCollision c;
+        c.time = t_;
+        c.x = p_.x;
+        c.y = p_.y;
+        c.base = j;
+        const Vec2 n = support_normal(j);
+        c.contact_angle = std::atan2(n.y, n.x);
+        c.normal_speed_before = -vn;
+        c.normal_speed_after = -in_.restitution * vn;
+        c.energy_lost = 0.5 * in_.mass * (1.0 - in_.restitution * in_.restitution) * vn * vn;
+        if (j >= 0 && !hit_[std::size_t(j)]) {
+            c.primary = true;
+            hit_[std::size_t(j)] = true;
+        }
+        result_.collision_loss += c.energy_lost;
+        dissipated_ += c.energy_lost;
+        result_.collisions.push_back(c);
+    }
+
+    /// Collisions with every approaching support, then the next mode (see the header).
+    void resolve_contacts() {
+        const std::vector<int> supports = touching();
+        const double tiny = 1e-14 * speed_scale_;
+        bool collided = false;
+        for (long k = 0;; ++k) {
+            int worst = 0;
+            double worst_vn = -tiny;
+            for (int j : supports) {
+                const double vn = dot(v_, support_normal(j));
+                if (vn < worst_vn) {
+                    worst_vn = vn;
+                    worst = j;
+                }
+            }
+            if (worst_vn >= -tiny) break;
+            if (k >= max_collisions_per_event) { // plastic: remove what still approaches
+                for (int j : supports) {
+                    const double vn = dot(v_, support_normal(j));
+                    if (vn < 0.0) collide(v_, support_normal(j), 0.0);
+                }
+                break;
+            }
+            const Vec2 n = support_normal(worst);
+            const double vn = collide(v_, n, in_.restitution);
+            add_collision(worst, vn);
+            collided = true;
+        }
+        std::vector<int> slow;
+        for (int j : supports)
+            if (dot(v_, support_normal(j)) < in_.chatter_speed) slow.push_back(j);
+        if (slow.size() >= 2) { // at rest between two supports
+            const double lost = kinetic();
+            result_.chatter_loss += lost;
+            dissipated_ += lost;
+            v_ = {0.0, 0.0};
+            mode_ = AsperityMode::rest;
+            return;
+        }
+        if (slow.size() == 1) {
+            const int j = slow.front();
+            const Vec2 n = support_normal(j);
+            const double vn = dot(v_, n);
+            if (vn != 0.0) {
+                const double lost = 0.5 * in_.mass * vn * vn;
+                result_.chatter_loss += lost;
+                dissipated_ += lost;
+                v_.x -= vn * n.x;
+                v_.y -= vn * n.y;
+                if (collided) ++result_.chatter_ends;
+            }
+            if (j < 0) {
+                if (std::abs(v_.x) < in_.chatter_speed) { // at rest on the substrate
+                    const double lost = kinetic();
+                    result_.chatter_loss += lost;
+                    dissipated_ += lost;
+                    v_ = {0.0, 0.0};
+                    mode_ = AsperityMode::rest;
+                    return;
+                }
+                start_substrate();
+                return;
+            }
+            const double gamma = std::atan2(n.y, n.x);
+            const double big = big_radius(j);
+            const double gamma_dot = (-v_.x * std::sin(gamma) + v_.y * std::cos(gamma)) / big;
+            if (in_.gravity * std::sin(gamma) - big * gamma_dot * gamma_dot >= 0.0) {
+                start_sliding(j, gamma, gamma_dot);
+                return;
+            }
+            ++result_.lift_offs; // grazing: the curvature of the flight exceeds the disc's
+        }
+        mode_ = AsperityMode::flight;
+        base_ = -1;
+    }
+
+    void note_base(int j) {
+        if (j != last_base_ && last_base_ >= 0 && j >= 0) ++result_.transfers;
+        if (j >= 0) last_base_ = j;
+    }
+
+    void start_sliding(int j, double gamma, double gamma_dot) {
+        mode_ = AsperityMode::sliding;
+        base_ = j;
+        gamma_ = gamma;
+        gamma_dot_ = gamma_dot;
+        const double big = big_radius(j);
+        p_ = {in_.surface.centre_x[std::size_t(j)] + big * std::cos(gamma), big * std::sin(gamma)};
+        v_ = {-big * gamma_dot * std::sin(gamma), big * gamma_dot * std::cos(gamma)};
+        note_base(j);
+    }
+
+    void start_substrate() {
+        mode_ = AsperityMode::substrate;
+        base_ = -1;
+        p_.y = in_.radius;
+        v_.y = 0.0;
+    }
+
+    /// The gap to support j grows with positive curvature: v_t^2/R - g n_y >= 0.
+    bool leaving_convexly(int j) const {
+        const Vec2 n = support_normal(j);
+        const double u = dot(v_, n);
+        return u >= 0.0 && (dot(v_, v_) - u * u) / big_radius(j) - in_.gravity * n.y >= 0.0;
+    }
+
+    /// Contact roots for the base discs whose reach overlaps [lo, hi], except `skip`.
+    void add_contact_roots(Segment& seg, double lo, double hi, int skip) const {
+        const auto& s = in_.surface;
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            if (int(j) == skip) continue;
+            const double big = big_radius(int(j));
+            if (s.centre_x[j] + big < lo || s.centre_x[j] - big > hi) continue;
+            const double value = seg.contact_function(int(j), p_);
+            const bool touches =
+                std::abs(std::sqrt(std::max(value + big * big, 0.0)) - big) <= touch_tolerance(big);
+            // A touching support's root starts at +slack: CVODE's masking of roots that are
+            // exactly zero at t0 is not relied on, and a departure with zero normal speed
+            // (lift-off) cannot produce a round-off root at once. The slack, 1e-14 R, is above
+            // the round-off of the gap (~1e-16 R) and below the lowest bounce resolved,
+            // chatter_speed^2/(2g) >= 5e-14 m (chatter_speed >= 1e-6 m/s is required).
+            // A disc leaving a support with a convex gap (v_t^2/R > g n_y: lift-off) cannot come
+            // back soon; its root gets the larger slack of the integration error, 100 rtol R,
+            // so that CVODE's interpolation error is not taken for a return.
+            const double slack =
+                2.0 * big *
+                (leaving_convexly(int(j)) ? touch_tolerance(big) : slack_fraction * big);
+            seg.roots.push_back({Root::contact, int(j), touches ? value - slack : 0.0, touches});
+        }
+    }
+
+    void integrate_segment() {
+        Segment seg;
+        seg.in = &in_;
+        seg.mode = mode_;
+        seg.base = base_;
+        std::vector<double> y0, atol;
+        const double rtol = in_.relative_tolerance;
+        double max_step = 0.0, stop = 0.0;
+        const double cross = min_base_radius_ / (std::hypot(v_.x, v_.y) + speed_scale_);
+        if (mode_ == AsperityMode::sliding) {
+            seg.big_radius = big_radius(base_);
+            y0 = {gamma_, gamma_dot_};
+            atol = {rtol, rtol * speed_scale_ / seg.big_radius};
+            const double xj = in_.surface.centre_x[std::size_t(base_)];
+            add_contact_roots(seg, xj - seg.big_radius, xj + seg.big_radius, base_);
+            const double lift =
+                in_.gravity * std::sin(gamma_) - seg.big_radius * gamma_dot_ * gamma_dot_;
+            seg.roots.push_back({Root::lift_off, 0, lift <= 1e-14 * in_.gravity ? lift : 0.0});
+            seg.roots.push_back({Root::reversal, 0, 0.0});
+            seg.roots.push_back({Root::substrate, 0, 0.0, false});
+            max_step = step_fraction * cross;
+            stop = t_ + slide_give_up * std::sqrt(seg.big_radius / in_.gravity);
+        } else {
+            const double scale = in_.radius + max_base_radius_;
+            seg.x_lo = p_.x - window_;
+            seg.x_hi = p_.x + window_;
+            if (mode_ == AsperityMode::substrate) {
+                y0 = {p_.x, v_.x};
+                atol = {rtol * scale, rtol * speed_scale_};
+            } else {
+                y0 = {p_.x, p_.y, v_.x, v_.y};
+                atol = {rtol * scale, rtol * scale, rtol * speed_scale_, rtol * speed_scale_};
+                const double height = std::max(p_.y - in_.radius, 0.0);
+                const double fall =
+                    (v_.y + std::sqrt(v_.y * v_.y + 2.0 * in_.gravity * height)) / in_.gravity;
+                stop = t_ + 1.01 * fall;
+                const bool touches = height <= touch_tolerance(in_.radius);
+                seg.roots.push_back({Root::substrate, 0,
+                                     touches ? height - slack_fraction * in_.radius : 0.0,
+                                     touches});
+            }
+            add_contact_roots(seg, seg.x_lo, seg.x_hi, -1);
+            seg.roots.push_back({Root::window, 0, 0.0});
+            seg.roots.push_back({Root::window, 1, 0.0});
+            max_step = step_fraction * cross;
+            if (mode_ == AsperityMode::substrate)
+                stop = t_ + 2.0 * window_ / std::max(std::abs(v_.x), 1e-300);
+            else
+                stop += 10.0 * max_step;
+        }
+        seg.roots.push_back({Root::past_end, 0, 0.0});
+        seg.roots.push_back({Root::past_end, 1, 0.0});
+        // A support touching at t0 is masked by CVODE until its root function leaves zero,
+        // which CVODE tests at t0 + h0/10: if the disc can come back to it (the gap's second
+        // derivative a = v_t^2/R - g n_y is negative), the first steps must be shorter than
+        // the return time 2 u/|a| (u its normal speed away, >= chatter_speed since a slower
+        // one slides): 1/8 of that bound, with |a| <= g + |v|^2/R.
+        for (const RootSpec& r : seg.roots) {
+            if (!r.touching) continue;
+            const int j = r.kind == Root::contact ? r.base : -1;
+            const Vec2 n = support_normal(j);
+            const double u = dot(v_, n);
+            const double radius = j < 0 ? std::numeric_limits<double>::infinity() : big_radius(j);
+            const double curvature = (dot(v_, v_) - u * u) / radius - in_.gravity * n.y;
+            const double back = in_.gravity + dot(v_, v_) / (j < 0 ? in_.radius : big_radius(j));
+            if (u > 0.0 && curvature < 0.0) max_step = std::min(max_step, 0.25 * u / back);
+        }
+        std::vector<int> directions;
+        for (const RootSpec& r : seg.roots) {
+            switch (r.kind) {
+            case Root::contact:
+            case Root::substrate:
+            case Root::lift_off:
+                directions.push_back(-1);
+                break;
+            case Root::reversal:
+                directions.push_back(0);
+                break;
+            case Root::window:
+            case Root::past_end:
+                directions.push_back(r.base == 0 ? -1 : 1);
+                break;
+            }
+        }
+        const bool limited = in_.end_time > 0.0 && stop >= in_.end_time;
+        if (limited) stop = in_.end_time;
+        CvodeSession session(&rhs, &seg, t_, y0, rtol, atol);
+        session.set_root_functions(&roots, directions);
+        session.set_max_step(max_step);
+        session.set_stop_time(stop);
+        session.set_max_num_steps(10'000'000);
+        ++result_.segments;
+
+        std::vector<double> state(y0.size());
+        auto read = [&] {
+            t_ = session.time();
+            for (std::size_t i = 0; i < state.size(); ++i)
+                state[i] = session.state(i);
+            p_ = seg.position(state.data());
+            v_ = seg.velocity(state.data());
+            if (mode_ == AsperityMode::sliding) {
+                gamma_ = state[0];
+                gamma_dot_ = state[1];
+            }
+        };
+        const bool sampling = in_.sample_interval > 0.0;
+        for (;;) {
+            while (sampling && next_sample_ <= t_)
+                advance_sample_clock();
+            const double target = sampling ? std::min(next_sample_, stop) : stop;
+            const bool root = session.advance(target);
+            read();
+            if (!root) {
+                if (sampling && t_ >= next_sample_ && t_ < stop) {
+                    record_sample(false);
+                    advance_sample_clock();
+                    continue;
+                }
+                result_.solver_steps += session.num_steps();
+                if (limited) {
+                    ended_ = true;
+                    return;
+                }
+                throw std::runtime_error(
+                    "asperity event-driven solver: no event by t = " + format_number(t_) +
+                    " s in mode " + std::to_string(int(mode_)) + " (an event was stepped over)");
+            }
+            const std::vector<int> found = session.roots_found();
+            bool contact = false, lift = false, window = false;
+            for (std::size_t i = 0; i < found.size(); ++i) {
+                if (found[i] == 0) continue;
+                const RootSpec& r = seg.roots[i];
+                if (r.kind == Root::past_end) {
+                    result_.solver_steps += session.num_steps();
+                    throw AsperityPastEnd(
+                        std::string("the disc passes the top of the ") +
+                            (r.base == 0 ? "first" : "last") +
+                            " base disc at t = " + format_number(t_) +
+                            " s, x = " + format_number(p_.x) + " m: it leaves the surface of " +
+                            std::to_string(in_.surface.size()) + " base discs before resting",
+                        t_, p_.x);
+                }
+                if (r.kind == Root::contact || r.kind == Root::substrate) {
+                    contact = true;
+                    if (r.kind == Root::contact) snap_to(r.base);
+                    if (r.kind == Root::substrate) p_.y = in_.radius;
+                }
+                if (r.kind == Root::lift_off) lift = true;
+                if (r.kind == Root::window) window = true;
+                if (r.kind == Root::reversal) ++result_.reversals;
+            }
+            if (contact) {
+                result_.solver_steps += session.num_steps();
+                const std::size_t before = result_.collisions.size();
+                resolve_contacts();
+                for (std::size_t k = before; k < result_.collisions.size(); ++k)
+                    note_base(result_.collisions[k].base);
+                return;
+            }
+            if (lift) {
+                result_.solver_steps += session.num_steps();
+                ++result_.lift_offs;
+                mode_ = AsperityMode::flight;
+                base_ = -1;
+                return;
+            }
+            if (window) {
+                result_.solver_steps += session.num_steps();
+                return; // same mode, new candidates
+            }
+        }
+    }
+
+    /// Move the centre onto the contact circle of base disc j (removes the root's error).
+    void snap_to(int j) {
+        const Vec2 n = base_normal(in_.surface, j, p_.x, p_.y);
+        const double big = big_radius(j);
+        if (mode_ == AsperityMode::sliding) return; // on the circle of base_ exactly
+        p_ = {in_.surface.centre_x[std::size_t(j)] + big * n.x, big * n.y};
+    }
+
+    void advance_sample_clock() {
+        ++sample_index_;
+        next_sample_ = double(sample_index_) * in_.sample_interval;
+    }
+
+    const AsperityInput& in_;
+    AsperityResult result_;
+    double min_base_radius_ = 0, max_base_radius_ = 0, window_ = 0, speed_scale_ = 0;
+    double t_ = 0;
+    Vec2 p_, v_;
+    AsperityMode mode_ = AsperityMode::flight;
+    int base_ = -1, last_base_ = -1;
+    double gamma_ = 0, gamma_dot_ = 0;
+    double dissipated_ = 0;
+    double next_sample_ = 0;
+    long sample_index_ = 0;
+    bool ended_ = false;
+    std::vector<bool> hit_;
+};
+
+} // namespace
+
+AsperityResult solve_asperity_event_driven(const AsperityInput& input) {
+    validate_asperity_input(input, true);
+    EventDrivenSolver solver(input);
+    return solver.run();
+}
+
+} // namespace demefg::oracle

@@ -1,0 +1,31 @@
+// The event-driven reference for a hard disc on an asperity surface (thesis §5.2.3, with the
+// corrected kinematics of oracles/asperity/model.hpp): a hybrid system whose continuous pieces are
+// integrated by SUNDIALS CVODE (Adams, rtol given) and whose events are CVODE root functions.
+//
+// Modes and their equations (per unit mass, R_j = r + r_j):
+//   flight            x'' = 0, y'' = -g;
+//   sliding on disc j  centre X_j + R_j (cos g, sin g),  R_j g'' = -g cos g, normal force
+//                     N/m = g sin g - R_j g'^2 >= 0 (frictionless, no spin);
+//   substrate          sliding on y = r at constant v_x.
+// Events (roots): contact with any base disc within reach or with the substrate (decreasing
+// gap); lift-off N = 0 (decreasing); reversal g' = 0 (counted, the mode goes on); the centre
+// passing the top of the last (or first) base disc (AsperityPastEnd: no rest on this
+// surface); for flights, leaving a window of nearby discs (the candidates are rebuilt).
+// At a contact every support touching within the root tolerance takes part (a valley
+// touches two): collisions v <- v - (1 + e) v_n n are applied to the most approaching one
+// until none approaches. Then: two or more supports with normal speed below chatter_speed
+// -> rest (detected, never timed out); one -> its normal speed is set to zero (the end of a
+// chattering sequence, thesis §5.2.3.2) and the disc slides on it, or flies off at once if
+// N < 0 there; none -> flight.
+#pragma once
+
+#include "oracles/asperity/model.hpp"
+
+namespace demefg::oracle {
+
+/// Integrates from the start to rest. Throws std::invalid_argument for bad input,
+/// AsperityPastEnd if the disc leaves the surface, std::runtime_error naming the CVODE call
+/// that failed.
+AsperityResult solve_asperity_event_driven(const AsperityInput& input);
+
+} // namespace demefg::oracle
