@@ -1,6 +1,8 @@
 #include "reports/report.hpp"
 
-#include "cases/framework/result_writer.hpp"
+#include "cases/framework/atomic_files.hpp"
+#include "cases/framework/csv.hpp"
+#include "cases/framework/parameters.hpp" // format_number
 #include "generated/build_info.hpp"
 
 #include <cmath>

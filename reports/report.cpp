@@ -1,7 +1,8 @@
 #include "reports/report.hpp"
 
-#include "cases/framework/case_registry.hpp"
-#include "cases/framework/result_writer.hpp"
+#include "cases/framework/atomic_files.hpp"
+#include "cases/framework/csv.hpp"
+#include "cases/framework/study_registry.hpp"
 #include "generated/build_info.hpp"
 
 #include <chrono>
@@ -94,7 +95,8 @@ std::string render_study(const Study& study, const std::string& dir) {
     fs::create_directories(fs::path(dir) / "data");
     std::ostringstream md;
     md << "## " << study.title << "\n\n"
-       << "*Study `" << study.id << "`: " << (study.passed() ? "**PASS**" : "**FAIL**") << ", "
+       << "*Study `" << study.id << "` (" << escaped(study.summary)
+       << "): " << (study.passed() ? "**PASS**" : "**FAIL**") << ", "
        << markdown_cell(study.wall_seconds) << " s.*\n\n"
        << "**Question.** " << study.question << "\n\n"
        << "**Oracle.** " << study.oracle << "\n\n"
@@ -116,25 +118,24 @@ std::string render_study(const Study& study, const std::string& dir) {
 
 bool write_report(const ReportOptions& options) {
     namespace fs = std::filesystem;
-    fs::create_directories(options.out_dir);
-    const auto& studies = all_studies();
+    const std::vector<const StudyInfo*> studies = matching_studies(options.filter);
+    // Everything goes to a staging folder swapped in at the end: an interrupted report leaves
+    // the previous one, markdown and data, whole.
+    StagedDirectory out(options.out_dir);
     std::ostringstream body, contents;
     bool all_passed = true;
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < studies.size(); ++k) {
-        std::cout << "[" << k + 1 << "/" << studies.size() << "] " << studies[k].id << " ..."
+        std::cout << "[" << k + 1 << "/" << studies.size() << "] " << studies[k]->id << " ..."
                   << std::flush;
         StudyOptions so;
         so.quick = options.quick;
-        const auto t0 = std::chrono::steady_clock::now();
-        Study s = studies[k].run(so);
-        s.wall_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const Study s = run_study(*studies[k], so);
         std::cout << (s.passed() ? " pass" : " FAIL") << " (" << s.wall_seconds << " s)\n";
         all_passed = all_passed && s.passed();
-        contents << "- [" << s.title << "](#" << k + 1 << ") — " << (s.passed() ? "pass" : "FAIL")
+        contents << "- [" << s.title << "](#" << s.id << ") — " << (s.passed() ? "pass" : "FAIL")
                  << "\n";
-        body << "<a id=\"" << k + 1 << "\"></a>\n\n" << render_study(s, options.out_dir);
+        body << "<a id=\"" << s.id << "\"></a>\n\n" << render_study(s, out.path());
     }
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -153,14 +154,18 @@ bool write_report(const ReportOptions& options) {
        << " |\n"
        << "| BLAS | `" << DEMEFG_BLAS_LIBRARY << "` |\n"
        << "| sweep | " << (options.quick ? "quick" : "full") << " |\n"
+       << "| studies | " << studies.size() << " of " << all_studies().size()
+       << (options.filter == ".*" ? std::string() : ", --filter '" + escaped(options.filter) + "'")
+       << " |\n"
        << "| total study time | " << markdown_cell(total) << " s |\n"
        << "| verdict | " << (all_passed ? "all studies pass" : "**some studies fail**") << " |\n\n"
        << "Wall times are of this machine and are the only numbers that change between runs.\n\n"
        << "## Contents\n\n"
        << contents.str() << "\n"
        << body.str() << errata();
+    write_file_atomically((fs::path(out.path()) / "verification.md").string(), md.str());
+    out.commit();
     const std::string path = (fs::path(options.out_dir) / "verification.md").string();
-    write_file_atomically(path, md.str());
     std::cout << "wrote " << path << (all_passed ? "" : " (some studies FAIL)") << "\n";
     return all_passed;
 }

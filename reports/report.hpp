@@ -13,10 +13,12 @@ namespace demefg::reports {
 struct ReportOptions {
     std::string out_dir = "report";
     bool quick = false;
+    std::string filter = ".*"; ///< POSIX extended regular expression on the study ids
 };
 
-/// Run all studies (printing progress) and write the report. Returns true when every
-/// study's checks passed.
+/// Run the studies whose id matches the filter (printing progress) and write the report,
+/// as a whole: DIR is replaced only once every study has run. Returns true when every
+/// study's checks passed. Throws UsageError for a filter that is invalid or matches none.
 bool write_report(const ReportOptions& options);
 
 /// Render one study as markdown and write its CSV and figures under `dir`.

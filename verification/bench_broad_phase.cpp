@@ -2,7 +2,7 @@
 // polydisperse discs and 1e3 ... 1e5 spheres, cell grid against brute force (to 1e4), time
 // per particle and memory; the fixed-fixed saving on asperity scenes with up to 1e5 base
 // discs. Prints the study's tables; asserts nothing about time.
-#include "cases/kernel/geometry/studies.hpp"
+#include "cases/kernel/geometry/detection_cost.hpp"
 
 #include <exception>
 #include <iostream>

@@ -11,8 +11,8 @@
 #define BOOST_TEST_MODULE bench_efg
 #include <boost/test/unit_test.hpp>
 
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "efg/assembly.hpp"
 #include "efg/material.hpp"

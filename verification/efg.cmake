@@ -1,5 +1,5 @@
-# EFG kernel tests (thesis §2.3.3, §6.2-6.3): shape functions and oracles (unit), the
-# cantilever studies (verification, asserting each Study's checks), bad input (stress).
+# EFG kernel tests (thesis §2.3.3, §6.2-6.3): shape functions and oracles (unit), bad input
+# (stress). The studies' tests (verification) are generated from cases/registry.cmake.
 demefg_add_test(efg_shape_functions SOURCES efg_shape_functions.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_nitsche SOURCES efg_nitsche.cpp LABELS unit LIBS demefg_core)
 # Parallel assembly must not depend on the thread count (the test sets it through OpenMP).
@@ -9,7 +9,4 @@ demefg_add_test(efg_modal_solvers SOURCES efg_modal_solvers.cpp LABELS unit LIBS
 demefg_add_test(efg_load_vectors SOURCES efg_load_vectors.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(efg_tip_mass_oracle SOURCES efg_tip_mass_oracle.cpp LABELS unit LIBS demefg_oracles)
 demefg_add_test(efg_oracles SOURCES efg_oracles.cpp LABELS unit LIBS demefg_oracles)
-foreach(_t efg_static_studies efg_dynamic_studies)
-  demefg_add_test(${_t} SOURCES ${_t}.cpp LABELS verification LIBS demefg_cases)
-endforeach()
 demefg_add_test(efg_bad_input SOURCES efg_bad_input.cpp LABELS stress LIBS demefg_cases)

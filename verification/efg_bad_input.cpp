@@ -3,7 +3,7 @@
 #define BOOST_TEST_MODULE efg_bad_input
 #include <boost/test/unit_test.hpp>
 
-#include "cases/cantilever_efg/studies.hpp"
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "efg/material.hpp"
 #include "efg/mls_shape.hpp"
 #include "efg/newmark.hpp"

@@ -1,4 +1,5 @@
-# Contact-detection tests (issue 4). Included by verification/CMakeLists.txt.
+# Contact-detection tests (issue 4): unit and bad input; the studies' tests (geometry,
+# verification) are generated from cases/registry.cmake.
 # The studies live in demefg_cases (cases/kernel/geometry/), the CGAL oracle in
 # demefg_exact_geometry (oracles/exact_geometry/).
 set(_geo_dir ${CMAKE_CURRENT_LIST_DIR})
@@ -6,8 +7,6 @@ demefg_add_test(geometry_unit SOURCES ${_geo_dir}/geometry_unit.cpp LABELS unit
                 LIBS demefg_core)
 demefg_add_test(geometry_bad_input SOURCES ${_geo_dir}/geometry_bad_input.cpp LABELS stress
                 LIBS demefg_core)
-demefg_add_test(geometry_exact SOURCES ${_geo_dir}/geometry_exact.cpp
-                LABELS geometry verification LIBS demefg_cases TIMEOUT 300)
 # Benchmarks: a plain program (no Boost.Test main), label bench only.
 add_executable(bench_broad_phase ${_geo_dir}/bench_broad_phase.cpp)
 target_link_libraries(bench_broad_phase PRIVATE demefg_cases)

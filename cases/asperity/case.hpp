@@ -74,6 +74,4 @@ AsperityMeasurement run_asperity_oracle(const AsperitySetup& setup, double sampl
 AsperityMeasurement measurement_from_oracle(const AsperitySetup& setup,
                                             const oracle::AsperityResult& result);
 
-CaseInfo asperity_case_info();
-
 } // namespace demefg::cases

@@ -2,8 +2,8 @@
 // base disc, primary collision against total (thesis Fig. 5-8, 5-9, §5.4.1), and whether the
 // travel depends on beta_n. Oracle: event-driven hard disc, e = Antypov-Elliott(sqrt(6)
 // beta_n); DEM per-base-disc dashpot work from the contact list (thesis eq. 5.39-5.41).
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,9 +16,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_damping(const StudyOptions& options) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.damping";
     s.title = "Damping ratio: collisions and energy lost per base disc (thesis Fig. 5-8, 5-9)";
     s.question = "How many collisions and how much energy does each base disc take for beta_n = "
                  "0.1 ... 0.9 (primary collision against total), and does the total travel "
@@ -119,7 +117,6 @@ Study asperity_damping(const StudyOptions& options) {
                    "thesis stiffness.";
     s.tables = {std::move(t), std::move(per)};
     s.figures = {fig};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

@@ -2,8 +2,8 @@
 // Fig. 5-10, eq. 5.39-5.41) for beta_n = 0.9, v0 = 1.0 m/s, and the ledger's balance error
 // against dt. Oracle: conservation of energy (E_t = E_m + E_beta = const); the hard disc's
 // dissipated energy beside the DEM's.
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,9 +15,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_energy(const StudyOptions&) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.energy";
     s.title = "Energy transformation along the travel (thesis Fig. 5-10)";
     s.question = "For beta_n = 0.9, v0 = 1.0 m/s: how do kinetic, potential, strain and dashpot "
                  "energy exchange along the travel (thesis eq. 5.39-5.41), and does the ledger "
@@ -83,7 +81,6 @@ Study asperity_energy(const StudyOptions&) {
                    "(the thesis: nearly zero after 0.5 m).";
     s.tables = {std::move(t), std::move(series)};
     s.figures = {fig};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

@@ -2,8 +2,8 @@
 // v0 = 0.3, 0.5, 1.0 m/s (thesis Fig. 5-7, §5.3), DEM at the thesis stiffness against the
 // hard disc: RMS error of vx over the first second, rest valleys. Oracle: event-driven hard
 // disc by CVODE (rtol 1e-10), e = Antypov-Elliott(sqrt(6) beta_n), same sample instants.
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <chrono>
 #include <string>
@@ -14,9 +14,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_fig_5_7(const StudyOptions&) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.fig_5_7";
     s.title = "Horizontal velocity against distance (thesis Fig. 5-7)";
     s.question = "Does the Hertz DEM at the thesis stiffness (G = 100 GPa) reproduce the hard-disc "
                  "travel for v0 = 0.3, 0.5 and 1.0 m/s: the saw-tooth of vx against distance, "
@@ -77,7 +75,6 @@ Study asperity_fig_5_7(const StudyOptions&) {
                    "DEM's rest valley moving to the oracle's as G grows.";
     s.tables = {std::move(t), std::move(curves)};
     s.figures = {fig};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

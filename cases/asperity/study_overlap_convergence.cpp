@@ -2,8 +2,8 @@
 // Fig. 5-3): the DEM against the hard disc as G grows (observed order against stiffness) and
 // the dt convergence at the thesis stiffness, with wall times. Oracles: event-driven hard disc
 // (CVODE rtol 1e-10), e = Antypov-Elliott(sqrt(6) beta_n); for dt, successive DEM differences.
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -16,9 +16,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_overlap_convergence(const StudyOptions& options) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.overlap_convergence";
     s.title = "Overlap influence: DEM against the hard disc as the stiffness grows; dt convergence";
     s.question = "Does the DEM trajectory converge to the hard-disc oracle as G grows (thesis "
                  "§5.2.2, Fig. 5-3), at what order, and at what order does it converge in dt at "
@@ -132,7 +130,6 @@ Study asperity_overlap_convergence(const StudyOptions& options) {
                    ". The rest valley moves towards the oracle's as G grows (table).";
     s.tables = {std::move(t), std::move(dtt)};
     s.figures = {fg, fw};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

@@ -3,8 +3,8 @@
 // chattering threshold, and the thesis's stepped algorithm (eq. 5.4-5.38, corrected) against
 // dt. Oracle: the event-driven oracle at rtol 1e-13 and chatter speed 1e-6 m/s as references
 // of themselves.
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include "oracles/asperity/event_driven.hpp"
 #include "oracles/asperity/stepped.hpp"
@@ -19,9 +19,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_reference_numerics(const StudyOptions& options) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.reference_numerics";
     s.title = "Work-precision of the references: CVODE tolerance, chattering threshold, the "
               "thesis's stepped algorithm";
     s.question = "How accurate and how fast is the event-driven oracle over CVODE tolerances, "
@@ -166,7 +164,6 @@ Study asperity_reference_numerics(const StudyOptions& options) {
                    "than dt and needs ~1e5 steps for the accuracy the event-driven oracle has "
                    "at rtol 1e-6.";
     s.tables = {std::move(tol), std::move(chat), std::move(st), std::move(speed)};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

@@ -2,8 +2,8 @@
 // linear-spring formula (thesis eq. 5.21) or Antypov & Elliott's Hertz-dashpot e, makes the
 // hard disc agree with the Hertz DEM, and by how much. Oracle: event-driven hard disc with
 // either e; DEM at G = 1e12 Pa (overlap error reduced).
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,9 +14,7 @@ namespace demefg::cases {
 using namespace asperity_tools;
 
 Study asperity_restitution_mapping(const StudyOptions&) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.restitution_mapping";
     s.title = "Which restitution mapping makes the hard disc agree with the Hertz DEM";
     s.question = "The hard disc needs e; the thesis takes Kawaguchi's linear-spring formula "
                  "(eq. 5.21), the DEM has a Hertz spring with a viscous dashpot whose e is "
@@ -69,7 +67,6 @@ Study asperity_restitution_mapping(const StudyOptions&) {
                    "oblique contacts rebound less than Antypov-Elliott's free impact, which "
                    "Kawaguchi's larger e happens to offset.";
     s.tables = {std::move(t)};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

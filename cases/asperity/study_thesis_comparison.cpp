@@ -2,8 +2,8 @@
 // §5.4.1-5.4.3) beside our DEM (G = 100 GPa, thesis set-up) and hard-disc oracle: rest
 // valleys, mean deceleration per metre, strain energy after 0.5 m. Oracle: event-driven hard
 // disc, e = Antypov-Elliott(sqrt(6) beta_n).
-#include "cases/asperity/studies.hpp"
 #include "cases/asperity/study_tools.hpp"
+#include "cases/framework/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -45,9 +45,7 @@ double velocity_gradient(const AsperityMeasurement& m, double travel_end) {
 } // namespace
 
 Study asperity_thesis_comparison(const StudyOptions&) {
-    const auto t0 = std::chrono::steady_clock::now();
     Study s;
-    s.id = "asperity.thesis_comparison";
     s.title = "The thesis's statements (§5.3, §5.4.1-5.4.3) beside our DEM and oracle";
     s.question = "What the thesis reports for the disc on the asperity surface, and what our "
                  "DEM (G = 100 GPa, thesis set-up) and hard-disc oracle give.";
@@ -97,7 +95,6 @@ Study asperity_thesis_comparison(const StudyOptions&) {
                    "beta_n = 0.1 and 0.9) are reproduced by the oracle; the DEM at the thesis "
                    "stiffness rests earlier and depends on beta_n (study 3).";
     s.tables = {std::move(t)};
-    s.wall_seconds = seconds_since(t0);
     return s;
 }
 

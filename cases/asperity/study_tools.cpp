@@ -1,8 +1,7 @@
-// Shared pieces of the asperity studies; see cases/asperity/study_tools.hpp. Also the list of the
-// asperity studies in the order the report runs them (asperity_studies()).
+// Shared pieces of the asperity studies; see cases/asperity/study_tools.hpp.
 #include "cases/asperity/study_tools.hpp"
 
-#include "cases/asperity/studies.hpp"
+#include "cases/framework/study.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,24 +47,5 @@ AsperityMeasurement oracle_for(const AsperitySetup& s, double chatter, double rt
 }
 
 } // namespace asperity_tools
-
-std::vector<StudyInfo> asperity_studies() {
-    // Fast ones first (wall times on one core, Release: 0.3 to 1.1 s each).
-    return {
-        {"asperity.fig_5_7", "v_x against distance, DEM vs hard disc (Fig. 5-7)", asperity_fig_5_7},
-        {"asperity.energy", "energy transformation and ledger balance (Fig. 5-10)",
-         asperity_energy},
-        {"asperity.reference_numerics", "oracle tolerance, chatter threshold, stepped algorithm",
-         asperity_reference_numerics},
-        {"asperity.thesis_comparison", "the thesis's statements beside ours",
-         asperity_thesis_comparison},
-        {"asperity.damping", "collisions and losses per base disc vs beta_n (Fig. 5-8, 5-9)",
-         asperity_damping},
-        {"asperity.restitution_mapping", "Kawaguchi or Hertz e for the hard disc",
-         asperity_restitution_mapping},
-        {"asperity.overlap_convergence", "DEM -> hard disc as G grows; dt convergence",
-         asperity_overlap_convergence},
-    };
-}
 
 } // namespace demefg::cases

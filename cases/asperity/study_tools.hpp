@@ -1,5 +1,5 @@
-// Shared pieces of the asperity studies (asperity_study_*.cpp; declared in
-// cases/asperity/studies.hpp): parameter sets in the user's own names, DEM and hard-disc oracle
+// Shared pieces of the asperity studies (cases/asperity/study_*.cpp, registered in
+// cases/studies.cmake): parameter sets in the user's own names, DEM and hard-disc oracle
 // runs sampled at the same instants, and the sample-by-sample trajectory error. Every number a
 // check asserts is computed from a kernel run and an independent reference (event-driven
 // CVODE oracle, or the thesis's stepped algorithm); none is copied from a kernel output.

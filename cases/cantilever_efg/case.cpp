@@ -55,8 +55,8 @@
 // ============================================================================================
 #include "cases/cantilever_efg/case.hpp"
 
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "oracles/beam/cantilever_frequencies.hpp"
 #include "oracles/beam/cantilever_timoshenko.hpp"

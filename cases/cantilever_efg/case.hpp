@@ -11,6 +11,4 @@ namespace demefg::cases {
 /// (CantileverEfgParameters: L = 48 m, D = 12 m, t = 1 m, E = 3e7 Pa, nu = 0.3, P = 1000 N).
 Parameters cantilever_efg_parameters();
 
-CaseInfo cantilever_efg_case_info();
-
 } // namespace demefg::cases

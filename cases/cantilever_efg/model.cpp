@@ -1,5 +1,5 @@
 // Shared pieces of the EFG cantilever studies; see cases/cantilever_efg/model.hpp. Also the two
-// public functions of cases/cantilever_efg/studies.hpp that the case uses: the static solve
+// public functions of cases/cantilever_efg/cantilever.hpp that the case uses: the static solve
 // (solve_timoshenko_cantilever) and the beam-theory section (beam_section).
 #include "cases/cantilever_efg/model.hpp"
 

@@ -1,7 +1,7 @@
 // Shared pieces of the EFG cantilever studies (cantilever_efg_study_*.cpp): the discretised
 // beam built from physical parameters, its error norms against the Timoshenko & Goodier
 // solution, the thesis beam (§6.4.1) and the figure helpers. The studies themselves are
-// declared in cases/cantilever_efg/studies.hpp.
+// declared in cases/cantilever_efg/cantilever.hpp.
 //
 // Error model used for the acceptance bands: MLS with a linear basis is first-order
 // consistent, so for a smooth solution ||u - u^h||_L2 = O(h^2) and the energy norm O(h);
@@ -9,7 +9,7 @@
 // rational shape functions an error that falls with the order but is never exactly zero.
 #pragma once
 
-#include "cases/cantilever_efg/studies.hpp"
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/framework/study.hpp"
 #include "oracles/beam/cantilever_timoshenko.hpp"
 

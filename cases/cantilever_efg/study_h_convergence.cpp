@@ -18,8 +18,8 @@
 // layouts; the regular grid is held to the bounds only.
 // Penalty conditions add an O(E / (alpha h)) inconsistency and, at the thesis's 1e5 E, an
 // over-constrained root (penalty study) — its rates are reported, not asserted.
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include <cmath>
 #include <string>
@@ -80,10 +80,8 @@ std::string orders_text(const Orders& o) {
 
 } // namespace
 
-Study cantilever_h_convergence_study(const StudyOptions& options) {
-    const auto t0 = Clock::now();
+Study efg_cantilever_h_convergence(const StudyOptions& options) {
     Study st;
-    st.id = "efg.cantilever.h_convergence";
     st.title = "EFG h-convergence on the Timoshenko & Goodier cantilever";
     st.question = "Do the L2 displacement and energy-norm errors fall as h^2 and h^1 under "
                   "uniform node refinement, in plane stress and plane strain, what do regular "
@@ -206,7 +204,6 @@ Study cantilever_h_convergence_study(const StudyOptions& options) {
         std::to_string(penalty_worse) + " of " + std::to_string(n) +
         " regular grids: its steeper slope comes from the over-constrained "
         "root dominating the coarse grids, not from a better method.";
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

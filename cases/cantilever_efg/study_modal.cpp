@@ -4,8 +4,8 @@
 // 1 + cos(bL) cosh(bL) = 0 and the Timoshenko beam frequency determinant with Cowper's kappa
 // (oracles/cantilever_frequencies); the Euler-Bernoulli tip-mass frequency equation and
 // Rayleigh's one-degree model (oracles/cantilever_tip_mass).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "oracles/beam/cantilever_frequencies.hpp"
 #include "oracles/beam/cantilever_tip_mass.hpp"
@@ -24,10 +24,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study cantilever_modal_study(const StudyOptions& options) {
-    const auto t0 = Clock::now();
+Study efg_cantilever_modal(const StudyOptions& options) {
     Study st;
-    st.id = "efg.cantilever.modal";
     st.title = "Natural frequencies of the thesis beam vs beam theory";
     st.question = "Do the first three bending frequencies converge with the nodes, and how do "
                   "they compare with Euler-Bernoulli and Timoshenko beam theory?";
@@ -161,7 +159,6 @@ Study cantilever_modal_study(const StudyOptions& options) {
              "Bernoulli within 0.3 %",
              worst_drop < 0.003, "worst relative difference " + fmt_digits(worst_drop));
     st.tables.push_back(tm);
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

@@ -3,8 +3,8 @@
 // Euler-Bernoulli (thesis eq. 6.64) and against the 2D exact solution. Oracles: Timoshenko &
 // Goodier (2D, plane stress; oracles/cantilever_timoshenko) and Euler-Bernoulli P L^3/(3EI)
 // (oracles/cantilever_euler_bernoulli).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "oracles/beam/cantilever_euler_bernoulli.hpp"
 
@@ -16,10 +16,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study cantilever_model_error_study(const StudyOptions& options) {
-    const auto t0 = Clock::now();
+Study efg_cantilever_model_error(const StudyOptions& options) {
     Study st;
-    st.id = "efg.cantilever.model_error";
     st.title = "Model error vs discretisation error on the thesis beam (1 x 0.2 m)";
     st.question = "How far is the EFG tip deflection from Euler-Bernoulli (thesis eq. 6.64) and "
                   "from the 2D exact solution, and which part does no refinement remove?";
@@ -62,7 +60,6 @@ Study cantilever_model_error_study(const StudyOptions& options) {
     st.discussion = "Model error (2D exact vs Euler-Bernoulli) " + fmt_digits(100 * model, 3) +
                     " %; the finest EFG grid is " + fmt_digits(100 * d2.back(), 3) +
                     " % from the 2D solution.";
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

@@ -6,8 +6,8 @@
 // against the Euler-Bernoulli modal superposition of oracles/cantilever_tip_mass).
 // Oracle: the Newmark amplification matrix (oracles/newmark_amplification) at
 // Omega = omega_1 dt, omega_1 the first frequency of the same EFG model.
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "oracles/beam/cantilever_tip_mass.hpp"
 #include "oracles/integrators/newmark_amplification.hpp"
@@ -50,10 +50,8 @@ std::complex<double> mode_eigenvalue(const std::vector<double>& q) {
 
 } // namespace
 
-Study cantilever_newmark_study(const StudyOptions& options) {
-    const auto t0 = Clock::now();
+Study efg_cantilever_newmark(const StudyOptions& options) {
     Study st;
-    st.id = "efg.cantilever.newmark";
     st.title = "Newmark free vibration of the thesis beam released from its static tip-load shape";
     st.question = "Do period error and amplitude decay of (1/2, 1/4) and the thesis's (1.5, 0.8) "
                   "follow the amplification-matrix prediction, with orders 2 and 1? Is energy "
@@ -311,7 +309,6 @@ Study cantilever_newmark_study(const StudyOptions& options) {
                              "gamma", "1.5"));
     st.figures.push_back(f);
     st.discussion = "omega_1 = " + fmt_digits(omega, 6) + " rad/s (EFG 11 x 3 nodes).";
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

@@ -4,8 +4,8 @@
 // alternative, Nitsche's method, against its stabilisation beta h / E from 1e-2 to 1e10
 // (indefinite below a threshold, flat above it, penalty-like when beta dominates). Oracle:
 // Timoshenko & Goodier exact solution (DESIGN §9, oracles/cantilever_timoshenko).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,10 +17,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study cantilever_penalty_study(const StudyOptions& options) {
-    const auto t0 = Clock::now();
+Study efg_cantilever_penalty(const StudyOptions& options) {
     Study st;
-    st.id = "efg.cantilever.penalty";
     st.title = "Penalty factor sweep (alpha / E from 1e1 to 1e12) and Nitsche's method";
     st.question = "How does the error depend on the penalty factor, where does the thesis's "
                   "alpha = 1e5 E sit on the curve, and does the consistent Nitsche method remove "
@@ -122,7 +120,6 @@ Study cantilever_penalty_study(const StudyOptions& options) {
                     " at alpha/E = " + fmt_digits(a[best_at]) +
                     "; at the thesis's 1e5: " + fmt_digits(at_1e5) + " (" +
                     fmt_digits(at_1e5 / best, 3) + " x the best, on the over-constrained branch).";
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

@@ -1,5 +1,6 @@
 #include "cases/cli/bench_runner.hpp"
 
+#include "cases/framework/name_filter.hpp"
 #include "cases/framework/parameters.hpp" // UsageError
 #include "generated/benchmarks.hpp"       // generated: demefg::generated::benchmarks {name, path}
 
@@ -8,8 +9,6 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-
-#include <regex.h> // POSIX extended regular expressions, as ctest -R takes
 
 namespace demefg::cases {
 
@@ -35,17 +34,13 @@ int run_benchmarks(const std::vector<std::string>& args) {
         else
             throw UsageError("unknown option '" + args[i] + "' (demefg bench [--filter REGEX])");
     }
-    regex_t pattern;
-    if (regcomp(&pattern, filter.c_str(), REG_EXTENDED | REG_NOSUB) != 0)
-        throw UsageError("option --filter = '" + filter +
-                         "' is not a valid (POSIX extended) regular expression");
+    const NameFilter pattern(filter, "--filter");
     std::vector<const generated::Benchmark*> chosen;
     std::ostringstream names;
     for (const generated::Benchmark& b : generated::benchmarks) {
         names << " " << b.name;
-        if (regexec(&pattern, b.name, 0, nullptr, 0) == 0) chosen.push_back(&b);
+        if (pattern.matches(b.name)) chosen.push_back(&b);
     }
-    regfree(&pattern);
     if (chosen.empty())
         throw UsageError("option --filter = '" + filter +
                          "' matches no benchmark (one of:" + names.str() + ")");

@@ -2,13 +2,14 @@
 //   demefg list
 //   demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]
 //   demefg oracle CASE [--set NAME=VALUE]... [--out DIR]
-//   demefg report [--out DIR] [--quick]
+//   demefg report [--out DIR] [--quick] [--filter REGEX]
 //   demefg bench [--filter REGEX]
 // Bad input: one line on stderr naming what is wrong and the allowed range, exit status 2,
 // nothing written.
 #include "cases/cli/bench_runner.hpp"
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/result_writer.hpp"
+#include "cases/framework/study_registry.hpp"
 
 #include "reports/report.hpp"
 
@@ -25,14 +26,14 @@ namespace {
 constexpr const char* usage = "usage: demefg list\n"
                               "       demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]\n"
                               "       demefg oracle CASE [--set NAME=VALUE]... [--out DIR]\n"
-                              "       demefg report [--out DIR] [--quick]\n"
+                              "       demefg report [--out DIR] [--quick] [--filter REGEX]\n"
                               "       demefg bench [--filter REGEX]\n";
 
 int list() {
     std::cout << "cases:\n";
     for (const auto& c : all_cases())
         std::cout << "  " << c.name << "  " << c.summary << "\n";
-    std::cout << "studies (demefg report):\n";
+    std::cout << "studies (demefg report [--filter REGEX]; the report's section ids):\n";
     for (const auto& s : all_studies())
         std::cout << "  " << s.id << "  " << s.summary << "\n";
     return 0;
@@ -80,6 +81,8 @@ int report(const std::vector<std::string>& args) {
             options.out_dir = value_after(args, i);
         else if (args[i] == "--quick")
             options.quick = true;
+        else if (args[i] == "--filter")
+            options.filter = value_after(args, i);
         else
             throw UsageError("unknown option '" + args[i] + "'");
     }

@@ -41,14 +41,8 @@ struct CaseInfo {
     std::function<CaseResult(const Parameters&)> oracle;
 };
 
-struct StudyInfo {
-    std::string id;
-    std::string summary;
-    std::function<Study(const StudyOptions&)> run;
-};
-
+/// Every case, in the order of cases/registry.cmake (generated from it).
 const std::vector<CaseInfo>& all_cases();
 const CaseInfo& find_case(const std::string& name); ///< throws UsageError listing the cases
-const std::vector<StudyInfo>& all_studies();
 
 } // namespace demefg::cases

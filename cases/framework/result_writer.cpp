@@ -1,5 +1,8 @@
 #include "cases/framework/result_writer.hpp"
 
+#include "cases/framework/atomic_files.hpp"
+#include "cases/framework/csv.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -14,41 +17,6 @@ std::optional<double> CaseResult::get(const std::string& name) const {
     for (const auto& [n, v] : outputs)
         if (n == name) return v;
     throw std::invalid_argument("no output named " + name);
-}
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw std::runtime_error("cannot write " + tmp);
-        out << text;
-        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-    }
-    std::filesystem::rename(tmp, path);
-}
-
-static std::string cell_text(const Cell& c) {
-    if (const double* d = std::get_if<double>(&c)) return format_number(*d);
-    if (const long long* i = std::get_if<long long>(&c)) return std::to_string(*i);
-    const std::string& s = std::get<std::string>(c);
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char ch : s)
-        q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-    return q + "\"";
-}
-
-std::string to_csv(const Table& table) {
-    std::ostringstream out;
-    for (std::size_t i = 0; i < table.columns.size(); ++i)
-        out << (i ? "," : "") << cell_text(table.columns[i]);
-    out << "\n";
-    for (const auto& row : table.rows) {
-        for (std::size_t i = 0; i < row.size(); ++i)
-            out << (i ? "," : "") << cell_text(row[i]);
-        out << "\n";
-    }
-    return out.str();
 }
 
 void write_result(const std::string& dir, const std::string& case_name, const Parameters& params,

@@ -49,8 +49,12 @@ struct Check {
     std::string detail; ///< measured value against its band
 };
 
+/// What a study returns. The study fills in its text, tables, figures and checks; id, summary
+/// and wall_seconds are stamped by run_study (cases/framework/study_registry.hpp) from the
+/// one registration in cases/studies.cmake.
 struct Study {
-    std::string id;         ///< e.g. "restitution.e_of_zeta"
+    std::string id;         ///< e.g. "restitution.e_of_zeta" (stamped)
+    std::string summary;    ///< the registered one-line summary (stamped)
     std::string title;      ///< section heading
     std::string question;   ///< what the study answers
     std::string oracle;     ///< the reference, with paper and equation
@@ -58,8 +62,8 @@ struct Study {
     std::vector<Table> tables;
     std::vector<Figure> figures;
     std::vector<Check> checks;
-    std::string discussion; ///< findings in prose, computed from the tables
-    double wall_seconds = 0.0;
+    std::string discussion;    ///< findings in prose, computed from the tables
+    double wall_seconds = 0.0; ///< the whole study [s] (stamped)
 
     bool passed() const;
     const Table& table(const std::string& name) const;

@@ -83,6 +83,4 @@ RestitutionMeasurement run_restitution_oracle(const RestitutionSetup& setup,
 /// substitution), else nullopt.
 std::optional<double> restitution_closed_form(const RestitutionSetup& setup);
 
-CaseInfo restitution_case_info();
-
 } // namespace demefg::cases

@@ -1,6 +1,6 @@
 // Study 5 — the thesis's damping-ratio calibration (§4.2.2): beads dropped from H = 340 mm
 // (centre), r = 5 mm, rebound to 170 mm (silica) and 31.9 mm (rubber).
-#include "cases/restitution/studies.hpp"
+#include "cases/framework/study.hpp"
 #include "cases/restitution/study_tools.hpp"
 #include "oracles/contact/inverse_restitution.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
@@ -13,7 +13,6 @@ using namespace restitution_tools;
 
 Study restitution_calibration(const StudyOptions&) {
     Study s;
-    s.id = "restitution.calibration";
     s.title = "The thesis calibration: damping ratio from rebound heights (§4.2.2)";
     s.question = "The thesis puts the rebound height ratio alpha = (h - r)/(H - r) into "
                  "Kawaguchi's eq. 4.1 and obtains zeta = 0.22 (silica) and 0.63 (rubber). "
@@ -144,24 +143,6 @@ Study restitution_calibration(const StudyOptions&) {
     s.tables.push_back(std::move(t));
     s.tables.push_back(std::move(thesis));
     return s;
-}
-
-std::vector<StudyInfo> restitution_studies() {
-    return {
-        {"restitution.e_of_zeta",
-         "e(zeta) for four normal laws and the thesis materials (Fig. 4-5)", restitution_e_of_zeta},
-        {"restitution.dt_convergence", "time-step convergence of e, work-precision",
-         restitution_dt_convergence},
-        {"restitution.energy_balance", "energy-ledger balance error against dt",
-         restitution_energy_balance},
-        {"restitution.stability", "single-contact stability against dt / dt_crit",
-         restitution_stability},
-        {"restitution.impact_quantities",
-         "contact duration, peak overlap and peak force; Hertz impact theory",
-         restitution_impact_quantities},
-        {"restitution.calibration", "the thesis calibration from rebound heights (§4.2.2)",
-         restitution_calibration},
-    };
 }
 
 } // namespace demefg::cases

@@ -1,6 +1,6 @@
 // Studies 2 and 3 — time-step convergence of e and of the energy ledger, with wall times
 // (work-precision).
-#include "cases/restitution/studies.hpp"
+#include "cases/framework/study.hpp"
 #include "cases/restitution/study_tools.hpp"
 
 #include <algorithm>
@@ -61,7 +61,6 @@ const double phases[] = {0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 Study restitution_dt_convergence(const StudyOptions& options) {
     Study s;
-    s.id = "restitution.dt_convergence";
     s.title = "Time-step convergence of the restitution coefficient";
     s.question = "At what order does the kernel's e converge to the oracle as dt -> 0 for each "
                  "normal law, how large is the error at the default dt_fraction 0.01, and what "
@@ -146,7 +145,6 @@ Study restitution_dt_convergence(const StudyOptions& options) {
 
 Study restitution_energy_balance(const StudyOptions& options) {
     Study s;
-    s.id = "restitution.energy_balance";
     s.title = "Energy balance of the ledger against the time step";
     s.question = "Does the energy ledger (kinetic + potential + strain + dashpot dissipation) "
                  "balance, and how does its error shrink with dt?";

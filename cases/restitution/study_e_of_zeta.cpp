@@ -1,6 +1,6 @@
 // Study 1 — e(zeta), thesis Fig. 4-5: the kernel against the one-contact ODE for the four
 // normal laws over the thesis's material sets, and what e depends on.
-#include "cases/restitution/studies.hpp"
+#include "cases/framework/study.hpp"
 #include "cases/restitution/study_tools.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
@@ -14,7 +14,6 @@ using namespace restitution_tools;
 
 Study restitution_e_of_zeta(const StudyOptions& options) {
     Study s;
-    s.id = "restitution.e_of_zeta";
     s.title = "Restitution coefficient against damping ratio (thesis Fig. 4-5)";
     s.question = "Does the kernel give the restitution coefficient e(zeta) of each normal law, "
                  "for the thesis's drop (r = 5 mm, H = 340 mm, g = 9.81 m/s^2) and material "

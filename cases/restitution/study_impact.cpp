@@ -1,6 +1,6 @@
 // Study 6 — the other outputs of a contact: duration, peak overlap and peak force, kernel
 // against the one-contact ODE, and the elastic Hertz impact against Hertz theory.
-#include "cases/restitution/studies.hpp"
+#include "cases/framework/study.hpp"
 #include "cases/restitution/study_tools.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
@@ -13,7 +13,6 @@ using namespace restitution_tools;
 
 Study restitution_impact_quantities(const StudyOptions&) {
     Study s;
-    s.id = "restitution.impact_quantities";
     s.title = "Contact duration, peak overlap and peak force";
     s.question = "Besides e, does the kernel give the contact duration, the largest overlap "
                  "and the largest normal force of one impact, and does the elastic Hertz impact "

@@ -1,6 +1,6 @@
 // Study 4 — single-contact stability: where a run blows up against the central-difference
 // limit with damping, and that the kernel refuses or detects it.
-#include "cases/restitution/studies.hpp"
+#include "cases/framework/study.hpp"
 #include "cases/restitution/study_tools.hpp"
 #include "oracles/integrators/central_difference_stability.hpp"
 
@@ -73,7 +73,6 @@ double measured_spectral_radius(double stiffness, double zeta, double mass, doub
 
 Study restitution_stability(const StudyOptions& options) {
     Study s;
-    s.id = "restitution.stability";
     s.title = "Single-contact stability against the central-difference limit";
     s.question = "Where does a single contact go unstable as dt / dt_crit grows, does that "
                  "match the central-difference limit with a lagged dashpot, and does the kernel "

@@ -3,8 +3,8 @@
 // coordinates: does the orthogonal basis prevent the ill-conditioning the thesis attributes to
 // the moment matrix (§6.2.1)? Oracle: consistency itself (|sum phi - 1| and
 // |sum phi_I (x_I - x)| / h vanish) and the (X / h)^4 growth of cond(A_raw).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +15,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study efg_conditioning_study(const StudyOptions&) {
-    const auto t0 = Clock::now();
+Study efg_conditioning(const StudyOptions&) {
     Study st;
-    st.id = "efg.conditioning";
     st.title = "Moment-matrix conditioning vs distance of the model from the origin";
     st.question = "Does the orthogonal basis prevent the ill-conditioning the thesis attributes "
                   "to the moment matrix (§6.2.1), and what does the shifted-scaled basis do?";
@@ -104,7 +102,6 @@ Study efg_conditioning_study(const StudyOptions&) {
         g.curves.push_back(
             curve(t.name, "offset [m]", "consistency_error", v.name, "basis", v.name));
     st.figures.push_back(g);
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

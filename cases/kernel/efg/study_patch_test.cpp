@@ -3,8 +3,8 @@
 // inconsistent penalty)? Thesis: the 4 x 4 Gauss rule of §6.2-6.3 and the penalty
 // alpha = 1e5 E; Nitsche's method beside it. Oracle: the linear field u = a + B x itself (constant
 // stress, no body force).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "efg/assembly.hpp"
 #include "efg/field.hpp"
@@ -23,10 +23,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study efg_patch_test_study(const StudyOptions&) {
-    const auto t0 = Clock::now();
+Study efg_patch_test(const StudyOptions&) {
     Study st;
-    st.id = "efg.patch_test";
     st.title = "EFG patch test: a linear displacement field";
     st.question = "Is a linear displacement field reproduced, how closely, and why not exactly?";
     st.oracle = "the linear field u = a + B x itself (constant stress, no body force)";
@@ -138,7 +136,6 @@ Study efg_patch_test_study(const StudyOptions&) {
              "errors with 2, 4, 8 points (perturbed): " + fmt_digits(at(1, 0, 2)) + ", " +
                  fmt_digits(at(1, 1, 2)) + ", " + fmt_digits(at(1, 2, 2)));
     st.tables.push_back(t);
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

@@ -2,8 +2,8 @@
 // beam's nodes (§6.4.1; the thesis loads the upper right corner), on and off the nodes.
 // Oracle: statics: sum f_I = F and sum x_I x f_I = x0 x F (partition of unity and linear
 // reproduction).
+#include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/cantilever_efg/model.hpp"
-#include "cases/cantilever_efg/studies.hpp"
 
 #include "efg/point_load.hpp"
 
@@ -16,10 +16,8 @@ namespace demefg::cases {
 
 using namespace efg_study;
 
-Study efg_point_load_study(const StudyOptions&) {
-    const auto t0 = Clock::now();
+Study efg_point_load(const StudyOptions&) {
     Study st;
-    st.id = "efg.point_load";
     st.title = "Point loads by Dirac delta: Phi(x0)^T F";
     st.question = "Does the nodal force vector of a point load sum to F and reproduce its moment, "
                   "on and off the nodes?";
@@ -68,7 +66,6 @@ Study efg_point_load_study(const StudyOptions&) {
     st.check("Phi(x0)^T F sums to F and reproduces its moment at every point", worst < 1e-12,
              "worst relative residual " + fmt_digits(worst));
     st.tables.push_back(t);
-    st.wall_seconds = seconds_since(t0);
     return st;
 }
 

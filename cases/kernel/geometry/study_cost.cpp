@@ -3,8 +3,8 @@
 // saving from never testing fixed-fixed pairs on the asperity scene (thesis §5.3: a row of
 // fixed base discs r_j = 0.05 m edge to edge under one moving disc r = 0.3 m). Wall times are
 // reported, never asserted; the checks are on the deterministic counts.
+#include "cases/kernel/geometry/detection_cost.hpp"
 #include "cases/kernel/geometry/scenes.hpp"
-#include "cases/kernel/geometry/studies.hpp"
 
 #include "geometry/broad_phase.hpp"
 #include "geometry/narrow_phase.hpp"
@@ -78,7 +78,6 @@ Study geometry_detection_cost_sweep(std::size_t max_discs, std::size_t max_spher
                                     std::size_t max_brute, std::size_t max_base) {
     const auto start = std::chrono::steady_clock::now();
     Study s;
-    s.id = "geometry.detection_cost";
     s.title = "Cost of contact detection";
     s.question = "How does a full detection pass scale with N for polydisperse discs and "
                  "spheres, how does the cell grid compare with brute force, what memory does it "

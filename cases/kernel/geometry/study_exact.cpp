@@ -14,8 +14,8 @@
 // the kernel is zero at delta = 0 and continuous, so the force there is at most k 8u(r_i + r_j),
 // round-off itself. An exactly touching pair (delta = 0) is a candidate but not a contact.
 // Outside the band the decision must equal the exact one: a difference is a failure.
+#include "cases/framework/study.hpp"
 #include "cases/kernel/geometry/scenes.hpp"
-#include "cases/kernel/geometry/studies.hpp"
 #include "oracles/exact_geometry/exact_contact.hpp"
 
 #include "geometry/broad_phase.hpp"
@@ -139,9 +139,7 @@ template <int D> ExactRow compare_with_exact(const SphereSet<D>& s, bool run_bru
 } // namespace
 
 Study geometry_detection_exact(const StudyOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
     Study s;
-    s.id = "geometry.detection_exact";
     s.title = "Contact detection against exact geometry (CGAL)";
     s.question = "Does the broad phase list every touching pair and the narrow phase decide "
                  "contact, overlap and normal as exact arithmetic does, for uniform, clustered, "
@@ -266,7 +264,6 @@ Study geometry_detection_exact(const StudyOptions& options) {
                    str(normal_err) + " u; " + str(in_band) +
                    " contact decisions fell inside the round-off band and " + str(touching_exact) +
                    " pairs touched exactly (listed as candidates, not contacts: zero force).";
-    s.wall_seconds = seconds_since(start);
     return s;
 }
 

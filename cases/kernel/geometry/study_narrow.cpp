@@ -1,8 +1,8 @@
 // Study — the narrow phase in its degenerate cases, each against an exact statement: CGAL's
 // exact predicates and 256-bit MPFR constructions (oracles/exact_geometry/exact_contact.hpp), or an
 // identity that holds exactly on the doubles (an exactly touching lattice pair has overlap 0).
+#include "cases/framework/study.hpp"
 #include "cases/kernel/geometry/scenes.hpp"
-#include "cases/kernel/geometry/studies.hpp"
 #include "oracles/exact_geometry/exact_contact.hpp"
 
 #include "geometry/narrow_phase.hpp"
@@ -56,7 +56,6 @@ std::pair<double, double> sphere_pair_errors(double r1, double r2, double origin
 Study geometry_narrow_phase(const StudyOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Study s;
-    s.id = "geometry.narrow_phase";
     s.title = "Narrow phase in degenerate cases";
     s.question = "Are overlap, normal and the contact decision right for coincident centres, "
                  "exact touching, zero-length segments, coordinates 1e6 m from the origin with "

@@ -1,6 +1,5 @@
-// Studies of the EFG kernel on the cantilever (issue 5): each runs a sweep, compares the
-// kernel with an independent oracle (oracles/) and returns a Study (tables, figures, checks)
-// that the tests assert on and the report renders.
+// The discretised cantilever of the case `cantilever-efg` and its studies: parameters, the
+// static solve against the Timoshenko & Goodier solution, and the beam-theory section.
 //
 // Beam: 0 <= x <= L, -D/2 <= y <= D/2, plane stress, thickness t. The classic EFG benchmark
 // (L = 48, D = 12, E = 3e7, nu = 0.3, P = 1000, t = 1) and the thesis beam (§6.4.1: 1 x 0.2 m,
@@ -57,14 +56,5 @@ CantileverEfgResult solve_timoshenko_cantilever(const CantileverEfgParameters& p
 /// The beam-theory section of the cantilever (area, second moment, shear coefficient of a
 /// rectangle, G = E / (2 (1 + nu))) for the beam-theory frequency oracles.
 oracle::BeamSection beam_section(const CantileverEfgParameters& parameters);
-
-Study efg_conditioning_study(const StudyOptions& options = {});
-Study cantilever_h_convergence_study(const StudyOptions& options = {});
-Study efg_patch_test_study(const StudyOptions& options = {});
-Study cantilever_penalty_study(const StudyOptions& options = {});
-Study cantilever_model_error_study(const StudyOptions& options = {});
-Study cantilever_modal_study(const StudyOptions& options = {});
-Study cantilever_newmark_study(const StudyOptions& options = {});
-Study efg_point_load_study(const StudyOptions& options = {});
 
 } // namespace demefg::cases

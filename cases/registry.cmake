@@ -1,0 +1,85 @@
+# Every case and every study, once. CMake generates from this file the lists that
+# `demefg list`, `demefg run/oracle` and `demefg report` (in this order) read, and one test
+# `study.<id>` per study (verification/study_test.cpp); nothing else registers either.
+#
+# demefg_case(NAME): the case's CaseInfo comes from demefg::cases::<name with - as _>_case_info()
+#   (cantilever-efg -> cantilever_efg_case_info()), written in the case's folder.
+# demefg_study(ID SUMMARY LABELS label... [TIMEOUT seconds] [QUICK]): the study is the
+#   function demefg::cases::<id with dots as underscores>(const StudyOptions&)
+#   (restitution.e_of_zeta -> restitution_e_of_zeta), written in the experiment's folder;
+#   LABELS and TIMEOUT are its test's; QUICK: the test runs the short sweep (`report --quick`).
+
+demefg_case(restitution)
+demefg_case(asperity)
+demefg_case(cantilever-efg)
+
+# Restitution (thesis §4.2.2, Fig. 4-5): cases/restitution/
+demefg_study(restitution.e_of_zeta
+  "e(zeta) for four normal laws and the thesis materials against the contact ODE (Fig. 4-5)"
+  LABELS verification)
+demefg_study(restitution.dt_convergence
+  "time-step convergence of e at the lagged-dashpot orders; work-precision" LABELS verification)
+demefg_study(restitution.energy_balance
+  "energy-ledger balance error against dt (second order)" LABELS verification)
+demefg_study(restitution.stability
+  "single-contact stability against the central-difference limit dt / dt_crit"
+  LABELS verification)
+demefg_study(restitution.impact_quantities
+  "contact duration, peak overlap and peak force against the ODE and Hertz impact theory"
+  LABELS verification)
+demefg_study(restitution.calibration
+  "the thesis calibration from rebound heights (§4.2.2): height or velocity ratio"
+  LABELS verification)
+
+# EFG kernel studies that are not thesis experiments: cases/kernel/efg/
+demefg_study(efg.conditioning
+  "moment-matrix conditioning against the distance from the origin, raw and shifted-scaled"
+  LABELS verification)
+demefg_study(efg.point_load
+  "Dirac point loads: Phi(x0)^T F preserves force and moment, on and off the nodes"
+  LABELS verification)
+demefg_study(efg.patch_test
+  "patch test: a linear field with Gauss quadrature, penalty and Nitsche" LABELS verification)
+
+# The EFG cantilever (thesis §6.2-6.4.1): cases/cantilever_efg/
+demefg_study(efg.cantilever.h_convergence
+  "Timoshenko & Goodier beam: h-convergence of the L2 and energy errors" LABELS verification)
+demefg_study(efg.cantilever.penalty
+  "penalty factor sweep alpha/E 1e1..1e12 and Nitsche's stabilisation" LABELS verification)
+demefg_study(efg.cantilever.model_error
+  "thesis beam: EFG against Euler-Bernoulli and the 2D solution" LABELS verification)
+demefg_study(efg.cantilever.modal
+  "thesis beam: natural frequencies against beam theories, with a tip mass" LABELS verification)
+demefg_study(efg.cantilever.newmark
+  "Newmark free vibration and step load: period error and decay against dt"
+  LABELS verification)
+
+# Contact detection against CGAL: cases/kernel/geometry/
+demefg_study(geometry.detection_exact
+  "broad + narrow phase against CGAL exact predicates, N = 1e2 ... 1e5, 2D and 3D"
+  LABELS geometry verification TIMEOUT 300)
+demefg_study(geometry.narrow_phase
+  "degenerate narrow-phase cases (coincident, touching, far from origin, 1:100, Fig. 6-4)"
+  LABELS geometry verification)
+demefg_study(geometry.detection_cost
+  "detection work and memory: cell grid vs brute force, fixed-fixed skip on the asperity scene"
+  LABELS geometry verification QUICK)
+
+# Asperity (thesis §5.2-5.4.3, Fig. 5-7 to 5-10): cases/asperity/ (fast ones first)
+demefg_study(asperity.fig_5_7
+  "v_x against distance, DEM against the hard disc (Fig. 5-7)" LABELS verification)
+demefg_study(asperity.energy
+  "energy transformation along the travel and the ledger balance (Fig. 5-10)"
+  LABELS verification)
+demefg_study(asperity.reference_numerics
+  "the references' own numerics: oracle tolerance, chatter threshold, stepped algorithm"
+  LABELS verification)
+demefg_study(asperity.thesis_comparison
+  "the thesis's statements (§5.3, §5.4.1-5.4.3) beside our DEM and oracle" LABELS verification)
+demefg_study(asperity.damping
+  "collisions and losses per base disc against beta_n (Fig. 5-8, 5-9)" LABELS verification)
+demefg_study(asperity.restitution_mapping
+  "which restitution mapping (Kawaguchi or Hertz dashpot) makes the hard disc agree with the DEM"
+  LABELS verification)
+demefg_study(asperity.overlap_convergence
+  "DEM against the hard disc as G grows; dt convergence" LABELS verification)
