@@ -56,7 +56,7 @@ Study asperity_damping(const StudyOptions& options) {
     fig.xlabel = "distance [m]";
     fig.ylabel = "energy lost [J/m]";
     for (double b : betas) {
-        const AsperitySetup setup = asperity_setup(with({{"damping_ratio", fmt(b, "%.17g")}}));
+        const AsperitySetup setup = asperity_setup(with({{"damping_ratio", b}}));
         const AsperityMeasurement d = dem(setup);
         const AsperityMeasurement o = oracle_for(setup);
         // Base disc 2 (index 1) is the first one the disc falls onto.

@@ -38,13 +38,13 @@ Study asperity_energy(const StudyOptions&) {
     series.name = "asperity_energy_vs_distance";
     series.columns = {"distance [m]",     "kinetic [J/m]", "potential [J/m]", "strain [J/m]",
                       "mechanical [J/m]", "dashpot [J/m]", "total [J/m]"};
-    const Settings fig_settings = {{"damping_ratio", "0.9"}, {"initial_velocity", "1.0"}};
+    const Settings fig_settings = {{"damping_ratio", 0.9}, {"initial_velocity", 1.0}};
     const AsperitySetup setup = asperity_setup(with(fig_settings));
     const AsperityMeasurement o = oracle_for(setup);
     std::vector<double> dts, errs;
     for (int k = 0; k < 2; ++k) {
         Settings st = fig_settings;
-        st.push_back({"dt", fmt(setup.dt / double(1 << k), "%.17g")});
+        st.push_back({"dt", setup.dt / double(1 << k)});
         const AsperitySetup sk = asperity_setup(with(st));
         const AsperityMeasurement d = dem(sk);
         double max_strain = 0, max_after = 0;

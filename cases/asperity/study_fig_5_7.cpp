@@ -43,7 +43,7 @@ Study asperity_fig_5_7(const StudyOptions&) {
     fig.title = "Horizontal velocity against distance, DEM (G = 100 GPa) and hard-disc oracle";
     fig.xlabel = "distance [m]";
     fig.ylabel = "v_x [m/s]";
-    for (const char* v0 : {"0.3", "0.5", "1.0"}) {
+    for (double v0 : {0.3, 0.5, 1.0}) {
         const AsperitySetup setup = asperity_setup(with({{"initial_velocity", v0}}));
         const AsperityMeasurement d = dem(setup);
         const AsperityMeasurement o = oracle_for(setup);
@@ -54,16 +54,16 @@ Study asperity_fig_5_7(const StudyOptions&) {
                    (long long)d.collision_count, (long long)o.collision_count, rel, err.max_dx,
                    d.wall_seconds, o.wall_seconds});
         for (const auto& [label, m] : {std::pair{"dem", &d}, std::pair{"oracle", &o}}) {
-            const std::string series = std::string(label) + " v0=" + v0;
+            const std::string series = std::string(label) + " v0=" + fmt(v0, "%.1f");
             const double x0 = m->samples.front().x;
             for (const auto& smp : m->samples)
                 curves.add_row({series, smp.x - x0, smp.vx});
             fig.curves.push_back({curves.name, "distance [m]", "horizontal_velocity [m/s]", series,
                                   "lines", "series", series});
         }
-        s.check("RMS vx error over the first second <= 5% of v0, v0 = " + std::string(v0),
+        s.check("RMS vx error over the first second <= 5% of v0, v0 = " + fmt(v0, "%.1f"),
                 rel <= 0.05, fmt(100 * rel) + " % (max |dx| " + fmt(err.max_dx) + " m)");
-        s.check("the DEM rests no farther than the hard disc, v0 = " + std::string(v0),
+        s.check("the DEM rests no farther than the hard disc, v0 = " + fmt(v0, "%.1f"),
                 d.rest_valley <= o.rest_valley,
                 "valley " + std::to_string(d.rest_valley) + " (DEM) against " +
                     std::to_string(o.rest_valley) + " (oracle)");

@@ -40,7 +40,7 @@ Study asperity_overlap_convergence(const StudyOptions& options) {
     if (!options.quick) gs.push_back(1e13);
     std::vector<double> g_used, g_err;
     for (double g : gs) {
-        const AsperitySetup setup = asperity_setup(with({{"shear_modulus", fmt(g, "%.17g")}}));
+        const AsperitySetup setup = asperity_setup(with({{"shear_modulus", g}}));
         const AsperityMeasurement d = dem(setup);
         const AsperityMeasurement o = oracle_for(setup);
         const TrajectoryError err = trajectory_error(d.samples, o.samples, trajectory_window);
@@ -65,11 +65,11 @@ Study asperity_overlap_convergence(const StudyOptions& options) {
     std::vector<double> dts;
     for (int k = 0; k < levels; ++k) {
         const double dt = nominal_sample_interval / double(n0 << k);
-        AsperitySetup setup = asperity_setup(with({{"dt", fmt(dt, "%.17g")}}));
+        AsperitySetup setup = asperity_setup(with({{"dt", dt}}));
         runs.push_back(dem(setup, trajectory_window));
         dts.push_back(dt);
     }
-    const AsperityMeasurement o = oracle_for(asperity_setup(with({{"dt", fmt(dts[0], "%.17g")}})));
+    const AsperityMeasurement o = oracle_for(asperity_setup(with({{"dt", dts[0]}})));
     std::vector<double> diff_dt, diffs;
     for (int k = 0; k < levels; ++k) {
         const double to_oracle =

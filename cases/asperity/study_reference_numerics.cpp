@@ -135,7 +135,7 @@ Study asperity_reference_numerics(const StudyOptions& options) {
                      "segments",
                      "cvode_steps",
                      "wall_s"};
-    const AsperitySetup fast = asperity_setup(with({{"initial_velocity", "1.0"}}));
+    const AsperitySetup fast = asperity_setup(with({{"initial_velocity", 1.0}}));
     oracle::AsperityInput fin = asperity_oracle_input(fast);
     fin.chatter_speed = 1e-5;
     double best = 1e300;

@@ -40,7 +40,7 @@ Study asperity_restitution_mapping(const StudyOptions&) {
                  "wall_s"};
     for (double b : {0.1, 0.5, 0.9}) {
         const auto tb = std::chrono::steady_clock::now();
-        const Settings st = {{"damping_ratio", fmt(b, "%.17g")}, {"shear_modulus", "1e12"}};
+        const Settings st = {{"damping_ratio", b}, {"shear_modulus", 1e12}};
         Settings sk = st;
         sk.push_back({"restitution_from", "kawaguchi"});
         const AsperitySetup hertz = asperity_setup(with(st));

@@ -70,15 +70,15 @@ Study asperity_thesis_comparison(const StudyOptions&) {
         {std::string("mean deceleration dvx/dx [m/s per m], v0 = 0.5"), 0.25, grad_d, grad_o});
     t.add_row({std::string("... per base disc [m/s]"), 0.013, grad_d * base.spacing,
                grad_o * base.spacing});
-    for (const char* b : {"0.1", "0.9"}) {
+    for (double b : {0.1, 0.9}) {
         const AsperitySetup sb = asperity_setup(with({{"damping_ratio", b}}));
         const AsperityMeasurement db = dem(sb), ob = oracle_for(sb);
-        t.add_row({std::string("rest valley, beta_n = ") + b + ", v0 = 0.5 m/s",
+        t.add_row({"rest valley, beta_n = " + fmt(b, "%.1f") + ", v0 = 0.5 m/s",
                    std::string("19 (between the 19th and 20th base disc)"),
                    (long long)db.rest_valley, (long long)ob.rest_valley});
     }
     const AsperitySetup s10 =
-        asperity_setup(with({{"damping_ratio", "0.9"}, {"initial_velocity", "1.0"}}));
+        asperity_setup(with({{"damping_ratio", 0.9}, {"initial_velocity", 1.0}}));
     const AsperityMeasurement d10 = dem(s10);
     double max_strain = 0, after = 0;
     for (std::size_t i = 0; i < d10.samples.size(); ++i) {

@@ -11,10 +11,7 @@ namespace demefg::cases {
 namespace asperity_tools {
 
 Parameters with(const Settings& settings) {
-    Parameters p = asperity_parameters();
-    for (const auto& [name, value] : settings)
-        p.set(name, value);
-    return p;
+    return cases::with(asperity_parameters(), settings);
 }
 
 double sample_interval_for(double dt) {

@@ -7,6 +7,7 @@
 
 #include "cases/asperity/case.hpp"
 #include "cases/framework/parameters.hpp"
+#include "cases/framework/settings.hpp"
 #include "cases/framework/study.hpp"
 
 #include <string>
@@ -14,8 +15,6 @@
 #include <vector>
 
 namespace demefg::cases::asperity_tools {
-
-using Settings = std::vector<std::pair<std::string, std::string>>;
 
 /// The case's parameters with the given NAME=VALUE settings applied (validated as from the
 /// command line).

@@ -114,12 +114,26 @@ void Parameters::set(const std::string& name, const std::string& value) {
         throw UsageError("parameter " + name + " = '" + value +
                          "' is not a finite number (allowed range " + s.range.describe() +
                          (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit) + ")");
+    store_number(s, x, value);
+}
+
+void Parameters::set(const std::string& name, double value) {
+    const ParameterSpec& s = spec(name);
+    if (s.is_choice)
+        throw UsageError("parameter " + name + " is a choice, not a number: set it as text");
+    if (!std::isfinite(value))
+        throw UsageError("parameter " + name + " = " + format_number(value) +
+                         " is not a finite number (allowed range " + s.range.describe() + ")");
+    store_number(s, value, format_number(value));
+}
+
+void Parameters::store_number(const ParameterSpec& s, double x, const std::string& as_given) {
     if (!s.range.contains(x))
-        throw UsageError("parameter " + name + " = " + value + " is outside its allowed range " +
-                         s.range.describe() +
+        throw UsageError("parameter " + s.name + " = " + as_given +
+                         " is outside its allowed range " + s.range.describe() +
                          (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));
-    numbers_[name] = x;
-    given_[name] = true;
+    numbers_[s.name] = x;
+    given_[s.name] = true;
 }
 
 double Parameters::number(const std::string& name) const {

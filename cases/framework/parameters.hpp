@@ -59,6 +59,9 @@ class Parameters {
     /// outside the range, or a choice not in the list.
     void set(const std::string& assignment);
     void set(const std::string& name, const std::string& value);
+    /// Set a number parameter to exactly `value` (no text round trip), checked against its
+    /// range as from the command line; throws UsageError for a choice or a value out of range.
+    void set(const std::string& name, double value);
 
     double number(const std::string& name) const; ///< throws if not set
     std::optional<double> optional_number(const std::string& name) const;
@@ -76,6 +79,7 @@ class Parameters {
 
   private:
     const ParameterSpec& spec(const std::string& name) const;
+    void store_number(const ParameterSpec& s, double x, const std::string& as_given);
     std::string case_name_;
     std::vector<ParameterSpec> specs_;
     std::map<std::string, double> numbers_;

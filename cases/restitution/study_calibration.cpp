@@ -39,22 +39,16 @@ Study restitution_calibration(const StudyOptions&) {
          0.170,
          0.49,
          0.22,
-         {{"model", "linear"}, {"effective_modulus", "1e9"}, {"density", "2600"}},
-         {{"model", "hertz"},
-          {"shear_modulus", "3e10"},
-          {"poisson_ratio", "0.3"},
-          {"density", "2600"}}},
+         {{"model", "linear"}, {"effective_modulus", 1e9}, {"density", 2600}},
+         {{"model", "hertz"}, {"shear_modulus", 3e10}, {"poisson_ratio", 0.3}, {"density", 2600}}},
         {"rubber",
          0.0319,
          0.078,
          0.63,
-         {{"model", "linear"}, {"effective_modulus", "1e7"}, {"density", "1300"}},
-         {{"model", "hertz"},
-          {"shear_modulus", "3e7"},
-          {"poisson_ratio", "0.5"},
-          {"density", "1300"}}},
+         {{"model", "linear"}, {"effective_modulus", 1e7}, {"density", 1300}},
+         {{"model", "hertz"}, {"shear_modulus", 3e7}, {"poisson_ratio", 0.5}, {"density", 1300}}},
     };
-    const Settings drop = {{"radius", "0.005"}, {"drop_height", "0.34"}, {"dt_fraction", "0.01"}};
+    const Settings drop = {{"radius", 0.005}, {"drop_height", 0.34}, {"dt_fraction", 0.01}};
 
     Table t;
     t.name = "restitution_calibration";
@@ -78,8 +72,8 @@ Study restitution_calibration(const StudyOptions&) {
         // The full-model calibration: zeta whose simulated rebound height ratio is alpha.
         auto height_ratio = [&](const Settings& law) {
             return [&, law](double zeta) {
-                const RestitutionSetup setup = restitution_setup(
-                    with(join(join(drop, law), {{"damping_ratio", fmt(zeta, "%.17g")}})));
+                const RestitutionSetup setup =
+                    restitution_setup(with(join(join(drop, law), {{"damping_ratio", zeta}})));
                 return run_restitution_oracle(setup).rebound_height_ratio;
             };
         };
@@ -99,7 +93,7 @@ Study restitution_calibration(const StudyOptions&) {
                     {"ODE inverse of the height ratio", "hertz", zeta_hertz_ode, b.hertz}};
         for (const auto& run : runs) {
             const RestitutionSetup setup = restitution_setup(
-                with(join(join(drop, run.settings), {{"damping_ratio", fmt(run.zeta, "%.17g")}})));
+                with(join(join(drop, run.settings), {{"damping_ratio", run.zeta}})));
             const RestitutionMeasurement m = run_restitution_dem(setup);
             const double h_dem = r + m.rebound_height_ratio * (H - r);
             const double e = m.restitution_coefficient;

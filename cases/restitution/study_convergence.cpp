@@ -26,7 +26,7 @@ struct ConvergenceCase {
 // gravity impulse at the levels against the force switching on and off inside a step),
 // shown by the `g=9.81` rows.
 std::vector<ConvergenceCase> convergence_cases() {
-    const std::string V = "2.5636887486588";
+    const double V = 2.5636887486588;
     std::vector<ConvergenceCase> out;
     for (const Law& law : laws())
         for (double z : {0.0, 0.5}) {
@@ -34,13 +34,12 @@ std::vector<ConvergenceCase> convergence_cases() {
                 continue; // elastic: identical to `full`
             out.push_back(
                 {law.label + " zeta=" + fmt(z) + " g=0",
-                 join(law.settings,
-                      {{"damping_ratio", fmt(z)}, {"gravity", "0"}, {"impact_velocity", V}}),
+                 join(law.settings, {{"damping_ratio", z}, {"gravity", 0}, {"impact_velocity", V}}),
                  law.hertz, z, false});
         }
     for (double z : {0.0, 0.5})
         out.push_back({"linear full zeta=" + fmt(z) + " g=9.81",
-                       {{"model", "linear"}, {"damping_ratio", fmt(z)}},
+                       {{"model", "linear"}, {"damping_ratio", z}},
                        false,
                        z,
                        true});
@@ -85,7 +84,7 @@ Study restitution_dt_convergence(const StudyOptions& options) {
         std::vector<double> fs, errs;
         for (double f : fractions(options.quick)) {
             const RestitutionSetup setup =
-                restitution_setup(with(join(c.settings, {{"dt_fraction", fmt(f, "%.17g")}})));
+                restitution_setup(with(join(c.settings, {{"dt_fraction", f}})));
             double worst = 0, at_half = 0, wall = 0;
             long steps = 0;
             for (double phase : phases) {
@@ -163,7 +162,7 @@ Study restitution_energy_balance(const StudyOptions& options) {
         std::vector<double> fs, half, worst_v;
         for (double f : fractions(options.quick)) {
             const RestitutionSetup setup =
-                restitution_setup(with(join(c.settings, {{"dt_fraction", fmt(f, "%.17g")}})));
+                restitution_setup(with(join(c.settings, {{"dt_fraction", f}})));
             double worst = 0, at_half = 0, wall = 0;
             for (double phase : phases) {
                 DemControls ctl;

@@ -72,9 +72,8 @@ Study restitution_e_of_zeta(const StudyOptions& options) {
                                      : law.label == "hertz full" ? std::sqrt(5.0 / 6.0)
                                                                  : 1e300;
                 if (!(z < limit)) continue; // the case refuses it: the contact never ends
-                const Parameters p = with(
-                    join(join(law.settings, mat.settings),
-                         {{"damping_ratio", fmt(z, "%.17g")}, {"dt_fraction", fmt(f, "%.17g")}}));
+                const Parameters p = with(join(join(law.settings, mat.settings),
+                                               {{"damping_ratio", z}, {"dt_fraction", f}}));
                 const RestitutionSetup setup = restitution_setup(p);
                 RestitutionSetup g0 = setup;
                 g0.gravity = 0.0;
@@ -187,11 +186,11 @@ Study restitution_e_of_zeta(const StudyOptions& options) {
         for (double z : {0.0, 0.3, 0.6}) {
             // The stiff material sets: a unit-thickness disc with the soft ones (E = 1e7 Pa,
             // G = 3e7 Pa) would overlap more than half its radius at this drop.
-            const Settings stiff =
-                law.hertz ? Settings{{"shear_modulus", "3e10"}, {"poisson_ratio", "0.3"}}
-                          : Settings{{"effective_modulus", "1e9"}};
-            const RestitutionSetup setup = restitution_setup(with(
-                join(join(law.settings, stiff), {{"dimension", "2"}, {"damping_ratio", fmt(z)}})));
+            const Settings stiff = law.hertz
+                                       ? Settings{{"shear_modulus", 3e10}, {"poisson_ratio", 0.3}}
+                                       : Settings{{"effective_modulus", 1e9}};
+            const RestitutionSetup setup = restitution_setup(
+                with(join(join(law.settings, stiff), {{"dimension", "2"}, {"damping_ratio", z}})));
             const double e_dem = run_restitution_dem(setup).restitution_coefficient;
             const double e_or = run_restitution_oracle(setup).restitution_coefficient;
             const double bound = restitution_error_bound(z, e_or, f, law.hertz);

@@ -44,7 +44,7 @@ Study restitution_impact_quantities(const StudyOptions&) {
     for (const Law& law : laws())
         for (double z : {0.0, 0.3, 0.6}) {
             const RestitutionSetup setup =
-                restitution_setup(with(join(law.settings, {{"damping_ratio", fmt(z)}})));
+                restitution_setup(with(join(law.settings, {{"damping_ratio", z}})));
             const RestitutionMeasurement dem = run_restitution_dem(setup);
             const RestitutionMeasurement orc = run_restitution_oracle(setup);
             const double w = omega_dt_per_fraction(law.hertz) * f;
@@ -73,10 +73,10 @@ Study restitution_impact_quantities(const StudyOptions&) {
     h.columns = {"quantity", "hertz_theory",  "oracle_ode",
                  "kernel",   "ode_rel_error", "kernel_rel_error"};
     const RestitutionSetup setup = restitution_setup(with({{"model", "hertz"},
-                                                           {"damping_ratio", "0"},
-                                                           {"gravity", "0"},
-                                                           {"impact_velocity", "2.5636887486588"},
-                                                           {"dt_fraction", "0.001"}}));
+                                                           {"damping_ratio", 0},
+                                                           {"gravity", 0},
+                                                           {"impact_velocity", 2.5636887486588},
+                                                           {"dt_fraction", 0.001}}));
     // k_H = (4/3) E* sqrt(R*): any split of k_H into E* and R* gives the same impact.
     const double r_star = setup.radius, e_star = 0.75 * setup.stiffness / std::sqrt(r_star);
     const oracle::HertzImpact theory =

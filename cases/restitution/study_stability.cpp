@@ -138,7 +138,7 @@ Study restitution_stability(const StudyOptions& options) {
                                      std::pair<std::string, bool>{"hertz", true}}) {
         for (double zeta : {0.0, 0.3}) {
             RestitutionSetup base = restitution_setup(
-                with({{"model", law}, {"damping_ratio", fmt(zeta)}, {"dt_fraction", "0.01"}}));
+                with({{"model", law}, {"damping_ratio", zeta}, {"dt_fraction", 0.01}}));
             const double e_or = run_restitution_oracle(base).restitution_coefficient;
             for (double ratio : ratios) {
                 for (bool guard : {true, false}) {
@@ -181,16 +181,16 @@ Study restitution_stability(const StudyOptions& options) {
             no_bad_number, "linear and Hertz, zeta in {0, 0.3}");
 
     // The a-priori refusal of the case.
-    const RestitutionSetup def = restitution_setup(with({{"dt_fraction", "0.01"}}));
+    const RestitutionSetup def = restitution_setup(with({{"dt_fraction", 0.01}}));
     const double limit_fraction = def.stable_dt / def.contact_duration_estimate;
     bool refused = false, accepted = false;
     try {
-        restitution_setup(with({{"dt_fraction", fmt(1.01 * limit_fraction, "%.17g")}}));
+        restitution_setup(with({{"dt_fraction", 1.01 * limit_fraction}}));
     } catch (const UsageError&) {
         refused = true;
     }
     try {
-        restitution_setup(with({{"dt_fraction", fmt(0.99 * limit_fraction, "%.17g")}}));
+        restitution_setup(with({{"dt_fraction", 0.99 * limit_fraction}}));
         accepted = true;
     } catch (const UsageError&) {
     }

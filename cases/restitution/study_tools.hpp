@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cases/framework/parameters.hpp"
+#include "cases/framework/settings.hpp"
 #include "cases/framework/study.hpp"
 #include "cases/restitution/case.hpp"
 
@@ -14,20 +15,9 @@
 
 namespace demefg::cases::restitution_tools {
 
-using Settings = std::vector<std::pair<std::string, std::string>>;
-
-/// The case's parameters with the given NAME=VALUE settings applied (validated as from the
-/// command line).
+/// The case's parameters with the given settings applied (validated as from the command line).
 inline Parameters with(const Settings& settings) {
-    Parameters p = restitution_parameters();
-    for (const auto& [name, value] : settings)
-        p.set(name, value);
-    return p;
-}
-
-inline Settings join(Settings a, const Settings& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
+    return cases::with(restitution_parameters(), settings);
 }
 
 struct Law {
@@ -51,19 +41,30 @@ struct Material {
 
 /// The thesis's material sets: linear E = 1e7, 1e9 Pa; Hertz G = 3e7 Pa nu = 0.5 and
 /// G = 3e10 Pa nu = 0.3; densities 1300 and 2600 kg/m^3.
+/// A number as the labels write it: "%g" with the exponent's "+" and leading zeros dropped
+/// (1e7 -> "1e7", 3e-10 -> "3e-10", 2600 -> "2600").
+inline std::string label_number(double x) {
+    std::string s = fmt(x, "%g");
+    const auto e = s.find('e');
+    if (e == std::string::npos) return s;
+    std::string exponent = s.substr(e + 1);
+    const bool negative = exponent[0] == '-';
+    exponent.erase(0, exponent.find_first_not_of("+-0"));
+    return s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+}
+
 inline std::vector<Material> materials(bool hertz) {
     std::vector<Material> out;
-    for (const char* rho : {"1300", "2600"}) {
+    for (double rho : {1300.0, 2600.0}) {
+        const std::string density = " rho=" + label_number(rho);
         if (!hertz) {
-            for (const char* E : {"1e7", "1e9"})
-                out.push_back({std::string("E=") + E + " rho=" + rho,
+            for (double E : {1e7, 1e9})
+                out.push_back({"E=" + label_number(E) + density,
                                {{"effective_modulus", E}, {"density", rho}}});
         } else {
-            out.push_back({std::string("G=3e7 nu=0.5 rho=") + rho,
-                           {{"shear_modulus", "3e7"}, {"poisson_ratio", "0.5"}, {"density", rho}}});
-            out.push_back(
-                {std::string("G=3e10 nu=0.3 rho=") + rho,
-                 {{"shear_modulus", "3e10"}, {"poisson_ratio", "0.3"}, {"density", rho}}});
+            for (auto [G, nu] : {std::pair{3e7, 0.5}, std::pair{3e10, 0.3}})
+                out.push_back({"G=" + label_number(G) + " nu=" + label_number(nu) + density,
+                               {{"shear_modulus", G}, {"poisson_ratio", nu}, {"density", rho}}});
         }
     }
     return out;
