@@ -26,7 +26,7 @@ struct ConvergenceCase {
 // gravity impulse at the levels against the force switching on and off inside a step),
 // shown by the `g=9.81` rows.
 std::vector<ConvergenceCase> convergence_cases() {
-    const double V = 2.5636887486588;
+    const double V = thesis_drop_impact_speed();
     std::vector<ConvergenceCase> out;
     for (const Law& law : laws())
         for (double z : {0.0, 0.5}) {

@@ -72,11 +72,12 @@ Study restitution_impact_quantities(const StudyOptions&) {
     h.name = "restitution_hertz_theory";
     h.columns = {"quantity", "hertz_theory",  "oracle_ode",
                  "kernel",   "ode_rel_error", "kernel_rel_error"};
-    const RestitutionSetup setup = restitution_setup(with({{"model", "hertz"},
-                                                           {"damping_ratio", 0},
-                                                           {"gravity", 0},
-                                                           {"impact_velocity", 2.5636887486588},
-                                                           {"dt_fraction", 0.001}}));
+    const RestitutionSetup setup =
+        restitution_setup(with({{"model", "hertz"},
+                                {"damping_ratio", 0},
+                                {"gravity", 0},
+                                {"impact_velocity", thesis_drop_impact_speed()},
+                                {"dt_fraction", 0.001}}));
     // k_H = (4/3) E* sqrt(R*): any split of k_H into E* and R* gives the same impact.
     const double r_star = setup.radius, e_star = 0.75 * setup.stiffness / std::sqrt(r_star);
     const oracle::HertzImpact theory =
