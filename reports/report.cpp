@@ -161,8 +161,11 @@ bool write_report(const ReportOptions& options) {
        << "| verdict | " << (all_passed ? "all studies pass" : "**some studies fail**") << " |\n\n"
        << "Wall times are of this machine and are the only numbers that change between runs.\n\n"
        << "## Contents\n\n"
-       << contents.str() << "\n"
-       << body.str() << errata();
+       << contents.str()
+       << (options.filter == ".*" ? "- [What the tests require](#what-the-tests-require)\n" : "")
+       << "\n"
+       << body.str() << (options.filter == ".*" ? render_test_requirements() : std::string())
+       << errata();
     write_file_atomically((fs::path(out.path()) / "verification.md").string(), md.str());
     out.commit();
     const std::string path = (fs::path(options.out_dir) / "verification.md").string();

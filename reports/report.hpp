@@ -24,6 +24,9 @@ bool write_report(const ReportOptions& options);
 /// Render one study as markdown and write its CSV and figures under `dir`.
 std::string render_study(const cases::Study& study, const std::string& dir);
 
+/// The section listing every test program's tests with their Boost.Test descriptions.
+std::string render_test_requirements();
+
 /// Write one figure: DIR/figures/NAME.csv (curve, x, y) and DIR/figures/NAME.svg (gnuplot;
 /// skipped with a note when gnuplot is not installed). Returns the markdown that embeds it.
 std::string render_figure(const cases::Figure& figure, const cases::Study& study,

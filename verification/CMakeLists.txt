@@ -15,6 +15,11 @@ function(demefg_add_test name)
     return()
   endif()
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
+  if(NOT "bench" IN_LIST T_LABELS) # for the report's list of what the tests require
+    string(REPLACE ";" " " _labels "${T_LABELS}")
+    set_property(GLOBAL APPEND_STRING PROPERTY DEMEFG_TEST_PROGRAM_ENTRIES
+                 "    {\"${name}\", \"${_labels}\", \"$<TARGET_FILE:${name}>\"},\n")
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})

@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE asperity_bad_input
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "cases/asperity/case.hpp"
 #include "oracles/asperity/event_driven.hpp"
 
@@ -13,21 +15,9 @@
 
 using namespace demefg;
 using namespace demefg::cases;
+using demefg::verification::rejects;
 
 namespace {
-
-template <class Error>
-void rejects(const std::function<void()>& call, const std::vector<std::string>& fragments) {
-    try {
-        call();
-        BOOST_ERROR("no exception; expected one naming '" << fragments.front() << "'");
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        BOOST_TEST(what.find('\n') == std::string::npos, "one line: " << what);
-        for (const auto& f : fragments)
-            BOOST_TEST(what.find(f) != std::string::npos, "'" << f << "' in: " << what);
-    }
-}
 
 void setup_with(const std::string& name, const std::string& value) {
     Parameters p = asperity_parameters();
@@ -37,8 +27,10 @@ void setup_with(const std::string& name, const std::string& value) {
 
 } // namespace
 
-// Requirement: negative radii, gap_ratio < 0 and e outside [0, 1] are refused naming the range.
-BOOST_AUTO_TEST_CASE(non_physical_parameters_are_rejected_naming_the_range) {
+BOOST_AUTO_TEST_CASE(
+    non_physical_parameters_are_rejected_naming_the_range,
+    *boost::unit_test::description(
+        "negative radii, gap_ratio < 0 and e outside [0, 1] are refused naming the range.")) {
     rejects<UsageError>([] { setup_with("radius", "-0.3"); }, {"radius", "-0.3", "(0, inf)"});
     rejects<UsageError>([] { setup_with("base_radius", "-0.05"); },
                         {"base_radius", "-0.05", "(0, inf)"});
@@ -49,15 +41,17 @@ BOOST_AUTO_TEST_CASE(non_physical_parameters_are_rejected_naming_the_range) {
     rejects<UsageError>([] { setup_with("dt", "0.01"); }, {"dt", "0.01", "central-difference"});
 }
 
-// Requirement: fewer than three base discs, or a fractional count, is refused.
-BOOST_AUTO_TEST_CASE(too_few_base_discs_are_rejected) {
+BOOST_AUTO_TEST_CASE(too_few_base_discs_are_rejected,
+                     *boost::unit_test::description(
+                         "fewer than three base discs, or a fractional count, is refused.")) {
     rejects<UsageError>([] { setup_with("base_count", "2"); }, {"base_count", "2", "[3, 1e+05]"});
     rejects<UsageError>([] { setup_with("base_count", "7.5"); }, {"base_count", "7.5"});
 }
 
-// Requirement: a surface too short for the travel gives an error naming base_count from both
-// engines, not a rest position.
-BOOST_AUTO_TEST_CASE(travel_past_the_last_base_disc_is_reported) {
+BOOST_AUTO_TEST_CASE(
+    travel_past_the_last_base_disc_is_reported,
+    *boost::unit_test::description("a surface too short for the travel gives an error naming "
+                                   "base_count from both engines, not a rest position.")) {
     Parameters p = asperity_parameters();
     p.set("base_count", "6");
     const AsperitySetup s = asperity_setup(p);
@@ -65,8 +59,10 @@ BOOST_AUTO_TEST_CASE(travel_past_the_last_base_disc_is_reported) {
     rejects<UsageError>([&] { run_asperity_dem(s); }, {"base_count = 6", "last base disc"});
 }
 
-// Requirement: a start that overlaps a base disc is refused by the oracle, naming the disc.
-BOOST_AUTO_TEST_CASE(start_overlapping_a_base_disc_is_rejected) {
+BOOST_AUTO_TEST_CASE(
+    start_overlapping_a_base_disc_is_rejected,
+    *boost::unit_test::description(
+        "a start that overlaps a base disc is refused by the oracle, naming the disc.")) {
     Parameters p = asperity_parameters();
     oracle::AsperityInput in = asperity_oracle_input(asperity_setup(p));
     in.start_y -= 1e-3;

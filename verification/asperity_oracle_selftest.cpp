@@ -33,9 +33,11 @@ AsperityInput thesis_input(double v0, double e) {
 
 } // namespace
 
-// Requirement: a disc dropped from rest onto the top of a base disc hits it at t = sqrt(2h/g)
-// with speed sqrt(2gh) and leaves with e times that (free fall and the collision map).
-BOOST_AUTO_TEST_CASE(vertical_drop_hits_at_the_free_fall_time_and_speed) {
+BOOST_AUTO_TEST_CASE(
+    vertical_drop_hits_at_the_free_fall_time_and_speed,
+    *boost::unit_test::description(
+        "a disc dropped from rest onto the top of a base disc hits it at t = sqrt(2h/g) with speed "
+        "sqrt(2gh) and leaves with e times that (free fall and the collision map).")) {
     AsperityInput in = thesis_input(0.0, 0.6);
     const double h = 0.02;
     in.start_y = 0.35 + h;
@@ -55,10 +57,11 @@ BOOST_AUTO_TEST_CASE(vertical_drop_hits_at_the_free_fall_time_and_speed) {
     BOOST_TEST(std::abs(st.collisions.front().normal_speed_before - v_hit) <= 1e-3 * v_hit);
 }
 
-// Requirement: a small disc sliding off a lone large base disc lifts off where the normal
-// force vanishes, sin(gamma) = (v0^2 + 2 g R)/(3 g R), and lands on the substrate where the
-// parabola from there meets y = r.
-BOOST_AUTO_TEST_CASE(sliding_disc_lifts_off_where_the_normal_force_vanishes) {
+BOOST_AUTO_TEST_CASE(sliding_disc_lifts_off_where_the_normal_force_vanishes,
+                     *boost::unit_test::description(
+                         "a small disc sliding off a lone large base disc lifts off where the "
+                         "normal force vanishes, sin(gamma) = (v0^2 + 2 g R)/(3 g R), and lands on "
+                         "the substrate where the parabola from there meets y = r.")) {
     AsperityInput in;
     in.surface = even_asperity_surface(3, 0.3, 5.0); // centres 2.1 m apart: a lone disc
     in.radius = 0.05;
@@ -84,9 +87,10 @@ BOOST_AUTO_TEST_CASE(sliding_disc_lifts_off_where_the_normal_force_vanishes) {
     BOOST_TEST(r.lift_offs >= 1);
 }
 
-// Requirement: the energy lost in collisions, chatter ends and the rest adds up to
-// E_m(0) - E_m(rest), to the integration tolerance.
-BOOST_AUTO_TEST_CASE(dissipated_energy_is_the_sum_of_the_collision_losses) {
+BOOST_AUTO_TEST_CASE(
+    dissipated_energy_is_the_sum_of_the_collision_losses,
+    *boost::unit_test::description("the energy lost in collisions, chatter ends and the rest adds "
+                                   "up to E_m(0) - E_m(rest), to the integration tolerance.")) {
     const AsperityInput in = thesis_input(0.5, 0.128);
     const AsperityResult r = solve_asperity_event_driven(in);
     const double sum = r.collision_loss + r.chatter_loss;
@@ -94,17 +98,20 @@ BOOST_AUTO_TEST_CASE(dissipated_energy_is_the_sum_of_the_collision_losses) {
     BOOST_TEST(r.rest_valley >= 0);
 }
 
-// Requirement: an elastic disc (e = 1) never comes to rest: it leaves the surface, and the
-// solver says so instead of returning a rest position.
-BOOST_AUTO_TEST_CASE(elastic_disc_travels_past_the_last_base_disc) {
+BOOST_AUTO_TEST_CASE(elastic_disc_travels_past_the_last_base_disc,
+                     *boost::unit_test::description(
+                         "an elastic disc (e = 1) never comes to rest: it leaves the surface, and "
+                         "the solver says so instead of returning a rest position.")) {
     AsperityInput in = thesis_input(0.5, 1.0);
     in.surface = even_asperity_surface(8, 0.05, 0.0);
     BOOST_CHECK_THROW(solve_asperity_event_driven(in), AsperityPastEnd);
     BOOST_CHECK_THROW(solve_asperity_stepped(in, 1e-4), AsperityPastEnd);
 }
 
-// Requirement: with e = 0 no collision has a rebound, and the disc still rests in a valley.
-BOOST_AUTO_TEST_CASE(plastic_collisions_have_no_rebound) {
+BOOST_AUTO_TEST_CASE(
+    plastic_collisions_have_no_rebound,
+    *boost::unit_test::description(
+        "with e = 0 no collision has a rebound, and the disc still rests in a valley.")) {
     const AsperityResult r = solve_asperity_event_driven(thesis_input(0.5, 0.0));
     for (const auto& c : r.collisions)
         BOOST_TEST(c.normal_speed_after == 0.0);

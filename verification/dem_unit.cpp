@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE dem_unit
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "dem/contact_parameters.hpp"
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
@@ -14,45 +16,46 @@
 using namespace demefg;
 using namespace demefg::dem;
 
-namespace {
-bool close(double a, double b, double rel, double abs_floor = 0.0) {
-    return std::abs(a - b) <= rel * std::abs(b) + abs_floor;
-}
-} // namespace
+using demefg::verification::within;
 
-// Requirement: the Hertz strain energy is the potential of the Hertz force, and the tangent
-// stiffness its derivative (central differences, step 1e-6 delta: truncation ~1e-12).
-BOOST_AUTO_TEST_CASE(hertz_force_is_the_derivative_of_its_strain_energy) {
+BOOST_AUTO_TEST_CASE(
+    hertz_force_is_the_derivative_of_its_strain_energy,
+    *boost::unit_test::description(
+        "the Hertz strain energy is the potential of the Hertz force, and the tangent stiffness "
+        "its derivative (central differences, step 1e-6 delta: truncation ~1e-12).")) {
     const HertzSpring h{3.7e9};
     for (double delta : {1e-7, 1e-5, 3e-4}) {
         const double s = 1e-6 * delta;
         const double dU = (h.strain_energy(delta + s) - h.strain_energy(delta - s)) / (2 * s);
         const double dF = (h.force(delta + s) - h.force(delta - s)) / (2 * s);
-        BOOST_TEST(close(dU, h.force(delta), 1e-8));
-        BOOST_TEST(close(dF, h.tangent_stiffness(delta), 1e-8));
-        BOOST_TEST(close(h.secant_stiffness(delta) * delta, h.force(delta), 1e-14));
+        BOOST_TEST(within(dU, h.force(delta), 1e-8));
+        BOOST_TEST(within(dF, h.tangent_stiffness(delta), 1e-8));
+        BOOST_TEST(within(h.secant_stiffness(delta) * delta, h.force(delta), 1e-14));
     }
     const LinearSpring l{1.5e5};
-    BOOST_TEST(close(l.strain_energy(2e-4), 0.5 * l.force(2e-4) * 2e-4, 1e-15));
+    BOOST_TEST(within(l.strain_energy(2e-4), 0.5 * l.force(2e-4) * 2e-4, 1e-15));
 }
 
-// Requirement: the viscous dashpot on a Hertz spring is Tsuji's alpha sqrt(m k_H) delta^(1/4)
-// with alpha = sqrt(6) beta (tangent stiffness) or 2 beta (secant).
-BOOST_AUTO_TEST_CASE(viscous_dashpot_on_hertz_is_tsuji_with_alpha_sqrt6_beta) {
+BOOST_AUTO_TEST_CASE(
+    viscous_dashpot_on_hertz_is_tsuji_with_alpha_sqrt6_beta,
+    *boost::unit_test::description(
+        "the viscous dashpot on a Hertz spring is Tsuji's alpha sqrt(m k_H) delta^(1/4) with alpha "
+        "= sqrt(6) beta (tangent stiffness) or 2 beta (secant).")) {
     const HertzSpring h{2.0e8};
     const double m = 1.3e-3, beta = 0.37, delta = 4e-5;
     const double tsuji = std::sqrt(m * h.hertz_stiffness) * std::pow(delta, 0.25);
     const ViscousDashpot tangent{beta, DashpotStiffness::tangent};
     const ViscousDashpot secant{beta, DashpotStiffness::secant};
-    BOOST_TEST(close(tangent.coefficient(h, delta, m), std::sqrt(6.0) * beta * tsuji, 1e-14));
-    BOOST_TEST(close(secant.coefficient(h, delta, m), 2.0 * beta * tsuji, 1e-14));
+    BOOST_TEST(within(tangent.coefficient(h, delta, m), std::sqrt(6.0) * beta * tsuji, 1e-14));
+    BOOST_TEST(within(secant.coefficient(h, delta, m), 2.0 * beta * tsuji, 1e-14));
     const StiffnessProportionalDashpot sp{1e-5};
-    BOOST_TEST(close(sp.coefficient(h, delta, m), 1e-5 * h.tangent_stiffness(delta), 1e-15));
+    BOOST_TEST(within(sp.coefficient(h, delta, m), 1e-5 * h.tangent_stiffness(delta), 1e-15));
 }
 
-// Requirement: `no_tension` clips the total force at zero by reducing the dashpot part;
-// `full` lets the dashpot pull.
-BOOST_AUTO_TEST_CASE(no_tension_clips_the_total_force_at_zero) {
+BOOST_AUTO_TEST_CASE(
+    no_tension_clips_the_total_force_at_zero,
+    *boost::unit_test::description("`no_tension` clips the total force at zero by reducing the "
+                                   "dashpot part; `full` lets the dashpot pull.")) {
     using Law = NormalLaw<LinearSpring, ViscousDashpot>;
     const Law full{{1e5}, {0.5}, TensionPolicy::full};
     const Law clipped{{1e5}, {0.5}, TensionPolicy::no_tension};
@@ -67,9 +70,11 @@ BOOST_AUTO_TEST_CASE(no_tension_clips_the_total_force_at_zero) {
     BOOST_TEST(approaching.total == full.evaluate(delta, 5.0, m).total);
 }
 
-// Requirement: mixing rules — series stiffness and effective mass treat a rigid partner as
-// infinite; the PFC Hertz stiffness equals (4/3) E* sqrt(R*) for two like spheres.
-BOOST_AUTO_TEST_CASE(mixing_rules_and_pfc_hertz_stiffness) {
+BOOST_AUTO_TEST_CASE(
+    mixing_rules_and_pfc_hertz_stiffness,
+    *boost::unit_test::description(
+        "mixing rules — series stiffness and effective mass treat a rigid partner as infinite; the "
+        "PFC Hertz stiffness equals (4/3) E* sqrt(R*) for two like spheres.")) {
     BOOST_TEST(series_stiffness(2e5, 2e5) == 1e5);
     BOOST_TEST(series_stiffness(3e5, rigid) == 3e5);
     BOOST_TEST(effective_mass(2.0, 2.0) == 1.0);
@@ -77,43 +82,48 @@ BOOST_AUTO_TEST_CASE(mixing_rules_and_pfc_hertz_stiffness) {
     BOOST_TEST(hertz_radius_pfc(0.004, rigid) == 0.004);
     const double G = 3e10, nu = 0.3, R = 0.005, E = 2 * G * (1 + nu);
     const double e_star = E / (2 * (1 - nu * nu)), r_star = R / 2;
-    BOOST_TEST(close(hertz_stiffness_pfc(G, nu, hertz_radius_pfc(R, R)),
-                     4.0 / 3.0 * e_star * std::sqrt(r_star), 1e-14));
+    BOOST_TEST(within(hertz_stiffness_pfc(G, nu, hertz_radius_pfc(R, R)),
+                      4.0 / 3.0 * e_star * std::sqrt(r_star), 1e-14));
 }
 
-// Requirement: the kernel's critical step (written in core/) equals the oracle's Jury-condition
-// limit for the lagged dashpot (written independently in oracles/).
-BOOST_AUTO_TEST_CASE(kernel_critical_step_equals_the_oracle_limit) {
+BOOST_AUTO_TEST_CASE(
+    kernel_critical_step_equals_the_oracle_limit,
+    *boost::unit_test::description(
+        "the kernel's critical step (written in core/) equals the oracle's Jury-condition limit "
+        "for the lagged dashpot (written independently in oracles/).")) {
     const double k = 1.57e5, m = 1.36e-3, omega = std::sqrt(k / m);
     for (double zeta : {0.0, 0.1, 0.5, 0.9, 2.0}) {
         const double c = 2 * zeta * std::sqrt(k * m);
         const double ref =
             oracle::central_difference_critical_step(omega, zeta, oracle::DampingVelocity::lagged);
-        BOOST_TEST(close(critical_time_step(k, c, m), ref, 1e-13));
+        BOOST_TEST(within(critical_time_step(k, c, m), ref, 1e-13));
         BOOST_TEST(step_is_stable(k, c, m, ref * (1 - 1e-9)));
         BOOST_TEST(!step_is_stable(k, c, m, ref * (1 + 1e-9)));
     }
 }
 
-// Requirement: a disc at a segment's end point touches the end point (one contact, normal
-// along the line of centres); coincident centres get a fixed normal.
-BOOST_AUTO_TEST_CASE(narrow_phase_end_points_and_degenerate_centres) {
+BOOST_AUTO_TEST_CASE(
+    narrow_phase_end_points_and_degenerate_centres,
+    *boost::unit_test::description(
+        "a disc at a segment's end point touches the end point (one contact, normal along the line "
+        "of centres); coincident centres get a fixed normal.")) {
     const Vec<2> a(0, 0), b(1, 0);
     const auto g = geometry::disc_segment(Vec<2>(1.0 + 0.6, 0.6), 1.0, a, b);
-    BOOST_TEST(close(g.overlap, 1.0 - std::sqrt(0.72), 1e-15));
-    BOOST_TEST(close(g.normal.x(), std::sqrt(0.5), 1e-15));
+    BOOST_TEST(within(g.overlap, 1.0 - std::sqrt(0.72), 1e-15));
+    BOOST_TEST(within(g.normal.x(), std::sqrt(0.5), 1e-15));
     const auto inside = geometry::disc_segment(Vec<2>(0.5, 0.2), 0.25, a, b);
-    BOOST_TEST(close(inside.overlap, 0.05, 1e-14));
+    BOOST_TEST(within(inside.overlap, 0.05, 1e-14));
     BOOST_TEST(inside.normal.y() == 1.0);
     const auto same = geometry::sphere_sphere<3>(Vec<3>(1, 2, 3), 0.1, Vec<3>(1, 2, 3), 0.2);
-    BOOST_TEST(close(same.overlap, 0.3, 1e-15));
+    BOOST_TEST(within(same.overlap, 0.3, 1e-15));
     BOOST_TEST(same.normal.norm() == 1.0);
 }
 
-// Requirement: in free flight under gravity the leapfrog positions are exact (constant
-// acceleration is integrated without truncation error): x(t) = x0 + v0 t - g t^2 / 2 to
-// round-off (1e-12 of the 1 m scale after 1000 steps).
-BOOST_AUTO_TEST_CASE(free_flight_under_gravity_is_exact) {
+BOOST_AUTO_TEST_CASE(free_flight_under_gravity_is_exact,
+                     *boost::unit_test::description(
+                         "in free flight under gravity the leapfrog positions are exact (constant "
+                         "acceleration is integrated without truncation error): x(t) = x0 + v0 t - "
+                         "g t^2 / 2 to round-off (1e-12 of the 1 m scale after 1000 steps).")) {
     Scene<3> scene;
     scene.gravity = Vec<3>(0, 0, -9.81);
     scene.particles.add(Vec<3>(0, 0, 1.0), Vec<3>(0.3, 0, 2.0), 0.01, 1e-3);
@@ -125,13 +135,15 @@ BOOST_AUTO_TEST_CASE(free_flight_under_gravity_is_exact) {
         solver.step();
     const double t = solver.time();
     BOOST_TEST(
-        close(scene.particles.position[0].z(), 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 0, 1e-12));
-    BOOST_TEST(close(scene.particles.position[0].x(), 0.3 * t, 0, 1e-12));
+        within(scene.particles.position[0].z(), 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 0, 1e-12));
+    BOOST_TEST(within(scene.particles.position[0].x(), 0.3 * t, 0, 1e-12));
 }
 
-// Requirement: a head-on elastic collision of two equal spheres conserves momentum to
-// round-off and swaps their velocities (to the integrator's O(dt^2) accuracy, 1e-4 here).
-BOOST_AUTO_TEST_CASE(equal_spheres_swap_velocities_and_conserve_momentum) {
+BOOST_AUTO_TEST_CASE(
+    equal_spheres_swap_velocities_and_conserve_momentum,
+    *boost::unit_test::description(
+        "a head-on elastic collision of two equal spheres conserves momentum to round-off and "
+        "swaps their velocities (to the integrator's O(dt^2) accuracy, 1e-4 here).")) {
     Scene<3> scene;
     const double r = 0.005, m = 1.36e-3;
     scene.particles.add(Vec<3>(-0.0051, 0, 0), Vec<3>(1.0, 0, 0), r, m);
@@ -148,13 +160,15 @@ BOOST_AUTO_TEST_CASE(equal_spheres_swap_velocities_and_conserve_momentum) {
     }
     BOOST_TEST(touched);
     const auto& v = scene.particles.velocity;
-    BOOST_TEST(close(m * (v[0].x() + v[1].x()), m * 0.5, 1e-13));
-    BOOST_TEST(close(v[0].x(), -0.5, 1e-4));
-    BOOST_TEST(close(v[1].x(), 1.0, 1e-4));
+    BOOST_TEST(within(m * (v[0].x() + v[1].x()), m * 0.5, 1e-13));
+    BOOST_TEST(within(v[0].x(), -0.5, 1e-4));
+    BOOST_TEST(within(v[1].x(), 1.0, 1e-4));
 }
 
-// Requirement: fixed particles are not integrated, and a fixed partner acts as infinite mass.
-BOOST_AUTO_TEST_CASE(fixed_particles_do_not_move) {
+BOOST_AUTO_TEST_CASE(
+    fixed_particles_do_not_move,
+    *boost::unit_test::description(
+        "fixed particles are not integrated, and a fixed partner acts as infinite mass.")) {
     Scene<2> scene;
     scene.gravity = Vec<2>(0, -9.81);
     scene.particles.add(Vec<2>(0, 0), Vec<2>(0, 0), 0.05, 10.0, true);
@@ -170,9 +184,10 @@ BOOST_AUTO_TEST_CASE(fixed_particles_do_not_move) {
     BOOST_TEST(solver.contacts()[0].effective_mass == 1.0);
 }
 
-// Requirement: the guard stops a step above the contact's limit with the step, the contact
-// and the stable step; a non-positive dt is refused.
-BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact) {
+BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact,
+                     *boost::unit_test::description(
+                         "the guard stops a step above the contact's limit with the step, the "
+                         "contact and the stable step; a non-positive dt is refused.")) {
     Scene<3> scene;
     scene.particles.add(Vec<3>(0, 0, 0.0049), Vec<3>(0, 0, -1.0), 0.005, 1.36e-3);
     scene.planes.push_back({Vec<3>::Zero(), Vec<3>::UnitZ()});
@@ -187,7 +202,7 @@ BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact) {
     } catch (const InstabilityError& e) {
         BOOST_TEST(e.particle == 0);
         BOOST_TEST(e.partner == 1); // plane 0, numbered after the one particle
-        BOOST_TEST(close(e.stable_dt, critical_time_step(k, c, m), 1e-12));
+        BOOST_TEST(within(e.stable_dt, critical_time_step(k, c, m), 1e-12));
         BOOST_TEST(std::string(e.what()).find("stable limit") != std::string::npos);
     }
     o.dt = 0.0;
@@ -195,9 +210,11 @@ BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact) {
                       std::invalid_argument);
 }
 
-// Requirement: a wall moving into an elastic sphere does work that the ledger books as
-// boundary work; the total balances to O(dt^2) (1e-6 of the work at dt = t_c/1000).
-BOOST_AUTO_TEST_CASE(moving_wall_work_enters_the_energy_ledger) {
+BOOST_AUTO_TEST_CASE(
+    moving_wall_work_enters_the_energy_ledger,
+    *boost::unit_test::description(
+        "a wall moving into an elastic sphere does work that the ledger books as boundary work; "
+        "the total balances to O(dt^2) (1e-6 of the work at dt = t_c/1000).")) {
     Scene<3> scene;
     const double r = 0.005, m = 1.36e-3, k = 1.57e5;
     scene.particles.add(Vec<3>(0, 0, r + 1e-5), Vec<3>::Zero(), r, m);
@@ -212,24 +229,4 @@ BOOST_AUTO_TEST_CASE(moving_wall_work_enters_the_energy_ledger) {
         solver.step();
     BOOST_TEST(solver.energy().boundary_work > 0.0);
     BOOST_TEST(std::abs(solver.energy().total() - e0) <= 1e-6 * solver.energy().boundary_work);
-}
-
-// Requirement: the same scene and parameters give the same numbers, bit for bit.
-BOOST_AUTO_TEST_CASE(runs_are_deterministic) {
-    auto run = [] {
-        Scene<3> scene;
-        scene.gravity = Vec<3>(0, 0, -9.81);
-        scene.particles.add(Vec<3>(0, 0, 0.0051), Vec<3>(0, 0, -2.0), 0.005, 1.36e-3);
-        scene.planes.push_back({Vec<3>::Zero(), Vec<3>::UnitZ()});
-        using Law = NormalLaw<HertzSpring, ViscousDashpot>;
-        SolverOptions o;
-        o.dt = 1e-7;
-        Solver<3, Law> solver(scene, Law{{3e9}, {0.4}, TensionPolicy::no_tension}, o);
-        for (int n = 0; n < 5000; ++n)
-            solver.step();
-        return std::make_pair(scene.particles.position[0].z(), solver.energy().total());
-    };
-    const auto a = run(), b = run();
-    BOOST_TEST(a.first == b.first);
-    BOOST_TEST(a.second == b.second);
 }

@@ -55,9 +55,10 @@ bool bit_identical(const SparseMatrix& a, const SparseMatrix& b) {
 
 } // namespace
 
-// Requirement: the stiffness and mass matrices are bit-for-bit the same on 1, 2 and 3
-// threads (fixed chunks, summed in chunk order).
-BOOST_AUTO_TEST_CASE(assembly_is_bit_identical_for_any_number_of_threads) {
+BOOST_AUTO_TEST_CASE(
+    assembly_is_bit_identical_for_any_number_of_threads,
+    *boost::unit_test::description("the stiffness and mass matrices are bit-for-bit the same on 1, "
+                                   "2 and 3 threads (fixed chunks, summed in chunk order).")) {
     const Plate p;
     BOOST_TEST_REQUIRE(assembly_chunks(p.cells.size()) > 1); // the test exercises chunking
     const SparseMatrix k1 = stiffness_on_threads(p, 1);
@@ -70,9 +71,11 @@ BOOST_AUTO_TEST_CASE(assembly_is_bit_identical_for_any_number_of_threads) {
     BOOST_TEST(bit_identical(m1, m2));
 }
 
-// Requirement: the chunked sum equals a plain point-by-point sum in one accumulator to
-// round-off (|K_chunked - K_sequential| <= 1e-14 max|K| entrywise, same pattern).
-BOOST_AUTO_TEST_CASE(chunked_assembly_equals_the_sequential_sum) {
+BOOST_AUTO_TEST_CASE(
+    chunked_assembly_equals_the_sequential_sum,
+    *boost::unit_test::description(
+        "the chunked sum equals a plain point-by-point sum in one accumulator to round-off "
+        "(|K_chunked - K_sequential| <= 1e-14 max|K| entrywise, same pattern).")) {
     const Plate p;
     const SparseMatrix k = stiffness_on_threads(p, 2);
     BlockAssembler sequential(p.pattern);
@@ -96,18 +99,22 @@ BOOST_AUTO_TEST_CASE(chunked_assembly_equals_the_sequential_sum) {
     BOOST_TEST(k.nonZeros() < 4LL * p.pattern.entries());
 }
 
-// Requirement: a point that cannot be evaluated (supports too small) throws the same
-// std::invalid_argument from the parallel assembly as from a sequential loop.
-BOOST_AUTO_TEST_CASE(an_error_at_a_point_leaves_the_parallel_assembly_as_an_exception) {
+BOOST_AUTO_TEST_CASE(
+    an_error_at_a_point_leaves_the_parallel_assembly_as_an_exception,
+    *boost::unit_test::description(
+        "a point that cannot be evaluated (supports too small) throws the same "
+        "std::invalid_argument from the parallel assembly as from a sequential loop.")) {
     const Plate p(0.6); // d_max = 0.6: most points see fewer than 3 nodes
     omp_set_num_threads(2);
     BOOST_CHECK_THROW(stiffness_matrix(p.mls, p.pattern, p.cells, steel, 0.01),
                       std::invalid_argument);
 }
 
-// Requirement: the Cholesky solver solves K u = f to round-off and reports a matrix that is
-// not positive definite (an unconstrained stiffness made indefinite) as std::runtime_error.
-BOOST_AUTO_TEST_CASE(static_solver_solves_and_rejects_indefinite_matrices) {
+BOOST_AUTO_TEST_CASE(
+    static_solver_solves_and_rejects_indefinite_matrices,
+    *boost::unit_test::description(
+        "the Cholesky solver solves K u = f to round-off and reports a matrix that is not positive "
+        "definite (an unconstrained stiffness made indefinite) as std::runtime_error.")) {
     const Plate p;
     const SparseMatrix k = stiffness_on_threads(p, 2);
     SparseMatrix shifted = k; // K + mu I with mu = 1e-3 max|K|: SPD

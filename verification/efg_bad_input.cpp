@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE efg_bad_input
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "cases/cantilever_efg/cantilever.hpp"
 #include "efg/material.hpp"
 #include "efg/mls_shape.hpp"
@@ -14,27 +16,18 @@
 #include <string>
 
 using namespace demefg;
+using demefg::verification::rejects;
 
 namespace {
-// The call throws std::invalid_argument whose single-line message contains every fragment.
-void rejects(const std::function<void()>& call, const std::vector<std::string>& fragments) {
-    try {
-        call();
-        BOOST_ERROR("no exception; expected one naming '" << fragments.front() << "'");
-    } catch (const std::invalid_argument& e) {
-        const std::string what = e.what();
-        BOOST_TEST(what.find('\n') == std::string::npos, "one line: " << what);
-        for (const auto& f : fragments)
-            BOOST_TEST(what.find(f) != std::string::npos, "'" << f << "' in: " << what);
-    }
-}
 efg::Elasticity steel(double nu, efg::PlaneCondition c) {
     return {2.1e11, nu, 1.0, c};
 }
 } // namespace
 
-// Requirement: nu outside (-1, 0.5) is rejected for plane strain; plane stress accepts 0.5.
-BOOST_AUTO_TEST_CASE(poisson_ratio_outside_its_range_is_rejected_naming_the_range) {
+BOOST_AUTO_TEST_CASE(
+    poisson_ratio_outside_its_range_is_rejected_naming_the_range,
+    *boost::unit_test::description(
+        "nu outside (-1, 0.5) is rejected for plane strain; plane stress accepts 0.5.")) {
     using efg::PlaneCondition;
     rejects([] { efg::elasticity_matrix(steel(0.5, PlaneCondition::plane_strain)); },
             {"poisson_ratio", "0.5", "(-1, 0.5) for plane strain"});
@@ -45,8 +38,10 @@ BOOST_AUTO_TEST_CASE(poisson_ratio_outside_its_range_is_rejected_naming_the_rang
     BOOST_CHECK_NO_THROW(efg::elasticity_matrix(steel(0.5, PlaneCondition::plane_stress)));
 }
 
-// Requirement: non-positive moduli and sizes are rejected naming the parameter and range.
-BOOST_AUTO_TEST_CASE(non_positive_moduli_and_sizes_are_rejected) {
+BOOST_AUTO_TEST_CASE(
+    non_positive_moduli_and_sizes_are_rejected,
+    *boost::unit_test::description(
+        "non-positive moduli and sizes are rejected naming the parameter and range.")) {
     rejects(
         [] {
             efg::elasticity_matrix({0.0, 0.3, 1.0, efg::PlaneCondition::plane_stress});
@@ -87,8 +82,9 @@ BOOST_AUTO_TEST_CASE(non_positive_moduli_and_sizes_are_rejected) {
         {"basis", "orthogonal|moment"});
 }
 
-// Requirement: fewer than 2 nodes along an axis is rejected.
-BOOST_AUTO_TEST_CASE(fewer_than_two_nodes_along_an_axis_is_rejected) {
+BOOST_AUTO_TEST_CASE(
+    fewer_than_two_nodes_along_an_axis_is_rejected,
+    *boost::unit_test::description("fewer than 2 nodes along an axis is rejected.")) {
     rejects(
         [] {
             efg::regular_node_grid({0.0, 1.0, 0.0, 1.0}, 1, 5, 2.0);
@@ -101,8 +97,10 @@ BOOST_AUTO_TEST_CASE(fewer_than_two_nodes_along_an_axis_is_rejected) {
         {"nodes_y", "0", "[2, inf)"});
 }
 
-// Requirement: a support too small to invert the moment matrix names the point and its nodes.
-BOOST_AUTO_TEST_CASE(too_small_support_names_the_point_and_the_nodes_it_sees) {
+BOOST_AUTO_TEST_CASE(
+    too_small_support_names_the_point_and_the_nodes_it_sees,
+    *boost::unit_test::description(
+        "a support too small to invert the moment matrix names the point and its nodes.")) {
     // d_max = 0.6: each point sees at most the nodes of one row/column pair, too few or
     // collinear for a linear basis somewhere in the domain.
     const efg::NodeSet nodes = efg::regular_node_grid({0.0, 1.0, 0.0, 1.0}, 3, 3, 0.6);
@@ -117,8 +115,9 @@ BOOST_AUTO_TEST_CASE(too_small_support_names_the_point_and_the_nodes_it_sees) {
             {"x = (0.4, 0.1)", "sees 3 node(s)"});
 }
 
-// Requirement: Newmark parameters out of range are rejected.
-BOOST_AUTO_TEST_CASE(newmark_parameters_out_of_range_are_rejected) {
+BOOST_AUTO_TEST_CASE(
+    newmark_parameters_out_of_range_are_rejected,
+    *boost::unit_test::description("Newmark parameters out of range are rejected.")) {
     efg::SparseMatrix m(2, 2);
     m.setIdentity();
     rejects([&] { efg::NewmarkIntegrator(m, {}, m, {0.5, 0.25, 0.0}); }, {"dt", "(0, inf)"});

@@ -17,18 +17,11 @@ CliOutcome run_demefg(const std::string& args) {
     return demefg::verification::run_demefg(args, "tip_deflection.csv");
 }
 
-// One line naming `expected`, status 2, nothing written.
+// One line naming `expected`, status 2, nothing written, from the kernel run and the oracle.
 void expect_rejected(const std::string& settings, const std::string& expected) {
-    for (const char* command : {"run", "oracle"}) {
-        const std::string args = std::string(command) + " cantilever-efg " + settings;
-        const CliOutcome o = run_demefg(args);
-        BOOST_TEST_CONTEXT("demefg " << args << " -> " << o.stderr_text) {
-            BOOST_TEST(o.status == 2);
-            BOOST_TEST(line_count(o.stderr_text) == 1u);
-            BOOST_TEST(o.stderr_text.find(expected) != std::string::npos);
-            BOOST_TEST(!o.wrote_output);
-        }
-    }
+    for (const char* command : {"run", "oracle"})
+        demefg::verification::expect_refused(std::string(command) + " cantilever-efg " + settings,
+                                             expected);
 }
 
 void expect_success(const std::string& args, bool with_series) {
@@ -42,8 +35,9 @@ void expect_success(const std::string& args, bool with_series) {
 
 } // namespace
 
-// Requirement: non-positive sizes, moduli and loads are outside (0, inf).
-BOOST_AUTO_TEST_CASE(non_positive_sizes_and_moduli_are_refused) {
+BOOST_AUTO_TEST_CASE(
+    non_positive_sizes_and_moduli_are_refused,
+    *boost::unit_test::description("non-positive sizes, moduli and loads are outside (0, inf).")) {
     expect_rejected("--set length=0", "length");
     expect_rejected("--set depth=-12", "depth");
     expect_rejected("--set thickness=0", "(0, inf)");
@@ -51,16 +45,19 @@ BOOST_AUTO_TEST_CASE(non_positive_sizes_and_moduli_are_refused) {
     expect_rejected("--set analysis=modal --set density=0", "density");
 }
 
-// Requirement: plane stress takes poisson_ratio in (-1, 0.5]; 0.5 itself is valid.
-BOOST_AUTO_TEST_CASE(poisson_ratio_outside_the_plane_stress_range_is_refused) {
+BOOST_AUTO_TEST_CASE(poisson_ratio_outside_the_plane_stress_range_is_refused,
+                     *boost::unit_test::description(
+                         "plane stress takes poisson_ratio in (-1, 0.5]; 0.5 itself is valid.")) {
     expect_rejected("--set poisson_ratio=0.6", "(-1, 0.5]");
     expect_rejected("--set poisson_ratio=-1", "poisson_ratio");
     expect_success("run cantilever-efg --set poisson_ratio=0.5 --set nodes_x=9 --set nodes_y=3",
                    false);
 }
 
-// Requirement: plane strain takes poisson_ratio in (-1, 0.5): 0.5 makes its D singular.
-BOOST_AUTO_TEST_CASE(poisson_ratio_one_half_is_refused_in_plane_strain) {
+BOOST_AUTO_TEST_CASE(
+    poisson_ratio_one_half_is_refused_in_plane_strain,
+    *boost::unit_test::description(
+        "plane strain takes poisson_ratio in (-1, 0.5): 0.5 makes its D singular.")) {
     expect_rejected("--set plane=strain --set poisson_ratio=0.5", "(-1, 0.5) for plane=strain");
     expect_rejected("--set plane=membrane", "plane");
     expect_success("run cantilever-efg --set plane=strain --set poisson_ratio=0.49 --set nodes_x=9 "
@@ -68,10 +65,11 @@ BOOST_AUTO_TEST_CASE(poisson_ratio_one_half_is_refused_in_plane_strain) {
                    false);
 }
 
-// Requirement: the essential-condition method, Nitsche's stabilisation and the node layout
-// are checked; Nitsche below its coercivity threshold is detected (indefinite stiffness),
-// not solved.
-BOOST_AUTO_TEST_CASE(enforcement_and_node_layout_are_checked) {
+BOOST_AUTO_TEST_CASE(
+    enforcement_and_node_layout_are_checked,
+    *boost::unit_test::description(
+        "the essential-condition method, Nitsche's stabilisation and the node layout are checked; "
+        "Nitsche below its coercivity threshold is detected (indefinite stiffness), not solved.")) {
     expect_rejected("--set enforcement=lagrange", "enforcement");
     expect_rejected("--set enforcement=nitsche --set nitsche_factor=0", "nitsche_factor");
     expect_rejected("--set node_perturbation=0.5", "node_perturbation");
@@ -93,32 +91,37 @@ BOOST_AUTO_TEST_CASE(enforcement_and_node_layout_are_checked) {
                    false);
 }
 
-// Requirement: fewer than 2 nodes along an axis, a fractional count or gauss_order < 1 is
-// refused.
-BOOST_AUTO_TEST_CASE(node_counts_and_quadrature_order_are_checked) {
+BOOST_AUTO_TEST_CASE(
+    node_counts_and_quadrature_order_are_checked,
+    *boost::unit_test::description(
+        "fewer than 2 nodes along an axis, a fractional count or gauss_order < 1 is refused.")) {
     expect_rejected("--set nodes_x=1", "nodes_x");
     expect_rejected("--set nodes_y=2.5", "nodes_y");
     expect_rejected("--set gauss_order=0", "gauss_order");
     expect_rejected("--set gauss_order=3.5", "gauss_order");
 }
 
-// Requirement: an unsupported analysis or basis is refused, naming the parameter.
-BOOST_AUTO_TEST_CASE(unsupported_choices_are_refused) {
+BOOST_AUTO_TEST_CASE(unsupported_choices_are_refused,
+                     *boost::unit_test::description(
+                         "an unsupported analysis or basis is refused, naming the parameter.")) {
     expect_rejected("--set analysis=transient", "analysis");
     expect_rejected("--set basis=quadratic", "basis");
 }
 
-// Requirement: time step and duration must be positive, and not so small that the run would
-// take more than a million steps.
-BOOST_AUTO_TEST_CASE(time_stepping_and_modal_size_limits_are_refused) {
+BOOST_AUTO_TEST_CASE(
+    time_stepping_and_modal_size_limits_are_refused,
+    *boost::unit_test::description("time step and duration must be positive, and not so small that "
+                                   "the run would take more than a million steps.")) {
     expect_rejected("--set analysis=dynamic --set dt=0", "dt");
     expect_rejected("--set analysis=dynamic --set duration=-1", "duration");
     expect_rejected("--set analysis=dynamic --set dt=1e-9 --set duration=10", "dt");
 }
 
-// Requirement: a support too small to invert the moment matrix is refused naming d_max and
-// the point (the kernel's std::invalid_argument becomes one usage line).
-BOOST_AUTO_TEST_CASE(a_support_too_small_for_the_moment_matrix_is_refused) {
+BOOST_AUTO_TEST_CASE(
+    a_support_too_small_for_the_moment_matrix_is_refused,
+    *boost::unit_test::description(
+        "a support too small to invert the moment matrix is refused naming d_max and the point "
+        "(the kernel's std::invalid_argument becomes one usage line).")) {
     const CliOutcome o = run_demefg("run cantilever-efg --set d_max=0.6");
     BOOST_TEST_CONTEXT(o.stderr_text) {
         BOOST_TEST(o.status == 2);
@@ -129,9 +132,10 @@ BOOST_AUTO_TEST_CASE(a_support_too_small_for_the_moment_matrix_is_refused) {
     }
 }
 
-// Requirement: each analysis runs with its defaults, kernel and oracle, and writes its result
-// (the dynamic one also the tip series).
-BOOST_AUTO_TEST_CASE(each_analysis_runs_and_writes_its_result) {
+BOOST_AUTO_TEST_CASE(
+    each_analysis_runs_and_writes_its_result,
+    *boost::unit_test::description("each analysis runs with its defaults, kernel and oracle, and "
+                                   "writes its result (the dynamic one also the tip series).")) {
     for (const char* command : {"run", "oracle"}) {
         const std::string c = std::string(command) + " cantilever-efg";
         expect_success(c, false);

@@ -57,11 +57,12 @@ Resultant resultant(const NodeSet& nodes, const Eigen::VectorXd& f) {
 
 } // namespace
 
-// Requirement: a body force b(x) = (b0 + b1 y, c0 + c1 x) [N/m^3] on [0, 2] x [0, 1] gives
-// the resultant t (2 b0 + b1, 2 c0 + 2 c1) and the moment t int (x b_y - y b_x) dOmega =
-// t (2 c0 + 8/3 c1 - b0 - 2/3 b1), to round-off (the 3 x 3 Gauss rule integrates the
-// quadratic moment integrand exactly).
-BOOST_AUTO_TEST_CASE(body_force_vector_has_the_resultant_and_moment_of_the_load) {
+BOOST_AUTO_TEST_CASE(body_force_vector_has_the_resultant_and_moment_of_the_load,
+                     *boost::unit_test::description(
+                         "a body force b(x) = (b0 + b1 y, c0 + c1 x) [N/m^3] on [0, 2] x [0, 1] "
+                         "gives the resultant t (2 b0 + b1, 2 c0 + 2 c1) and the moment t int (x "
+                         "b_y - y b_x) dOmega = t (2 c0 + 8/3 c1 - b0 - 2/3 b1), to round-off (the "
+                         "3 x 3 Gauss rule integrates the quadratic moment integrand exactly).")) {
     const NodeSet nodes = load_nodes();
     const MlsApproximation mls(nodes);
     const auto cells = cell_quadrature({0, 2, 0, 1}, 8, 4, 3);
@@ -78,10 +79,11 @@ BOOST_AUTO_TEST_CASE(body_force_vector_has_the_resultant_and_moment_of_the_load)
                1e-12 * scale);
 }
 
-// Requirement: a traction linear along the edge x = 2 (normal +x), tbar = (0, q0 + q1 y)
-// [Pa], gives the resultant t (q0 + q1/2) and the moment about the origin
-// t int_0^1 2 (q0 + q1 y) dy = 2 t (q0 + q1/2), to round-off.
-BOOST_AUTO_TEST_CASE(traction_vector_has_the_resultant_and_moment_of_the_load) {
+BOOST_AUTO_TEST_CASE(traction_vector_has_the_resultant_and_moment_of_the_load,
+                     *boost::unit_test::description(
+                         "a traction linear along the edge x = 2 (normal +x), tbar = (0, q0 + q1 "
+                         "y) [Pa], gives the resultant t (q0 + q1/2) and the moment about the "
+                         "origin t int_0^1 2 (q0 + q1 y) dy = 2 t (q0 + q1/2), to round-off.")) {
     const NodeSet nodes = load_nodes();
     const MlsApproximation mls(nodes);
     const auto edge = segment_quadrature({2, 0}, {2, 1}, 4, 2);
@@ -100,10 +102,12 @@ BOOST_AUTO_TEST_CASE(traction_vector_has_the_resultant_and_moment_of_the_load) {
     BOOST_TEST(std::abs(r.moment - 2.0 * expected) <= 1e-12 * expected);
 }
 
-// Requirement: a point mass m at x0 moving with a rigid translation v (all nodal parameters
-// v: u^h = v everywhere by partition of unity) has momentum m v and kinetic energy m |v|^2 / 2,
-// exactly; the matrix is symmetric and positive semi-definite of rank 2 (it sees one point).
-BOOST_AUTO_TEST_CASE(point_mass_matrix_carries_the_mass_at_its_point) {
+BOOST_AUTO_TEST_CASE(point_mass_matrix_carries_the_mass_at_its_point,
+                     *boost::unit_test::description(
+                         "a point mass m at x0 moving with a rigid translation v (all nodal "
+                         "parameters v: u^h = v everywhere by partition of unity) has momentum m v "
+                         "and kinetic energy m |v|^2 / 2, exactly; the matrix is symmetric and "
+                         "positive semi-definite of rank 2 (it sees one point).")) {
     const NodeSet nodes = load_nodes();
     const MlsApproximation mls(nodes);
     const BlockPattern pattern(nodes);

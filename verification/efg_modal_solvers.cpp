@@ -38,12 +38,13 @@ struct Beam {
 
 } // namespace
 
-// Requirement: the sparse solver's frequencies and M-orthonormal modes equal the dense
-// solver's (relative 1e-9: Lanczos converged to 1e-12 on K^-1 M, the dense QZ-free
-// Cholesky-reduced solver to ~1e-13 on these well-scaled matrices; modes to 1e-7, as an
-// eigenvector's error is the eigenvalue's divided by the gap to its neighbours, >= 1e-2
-// relative here).
-BOOST_AUTO_TEST_CASE(sparse_and_dense_modal_solvers_agree) {
+BOOST_AUTO_TEST_CASE(
+    sparse_and_dense_modal_solvers_agree,
+    *boost::unit_test::description(
+        "the sparse solver's frequencies and M-orthonormal modes equal the dense solver's "
+        "(relative 1e-9: Lanczos converged to 1e-12 on K^-1 M, the dense QZ-free Cholesky-reduced "
+        "solver to ~1e-13 on these well-scaled matrices; modes to 1e-7, as an eigenvector's error "
+        "is the eigenvalue's divided by the gap to its neighbours, >= 1e-2 relative here).")) {
     const Beam b;
     const int count = 8;
     const ModalResult d = modal_analysis(b.stiffness, b.mass, count, ModalSolver::dense);
@@ -60,8 +61,10 @@ BOOST_AUTO_TEST_CASE(sparse_and_dense_modal_solvers_agree) {
     BOOST_TEST(s.angular_frequencies(0) > 10.0); // a bending mode, not a rigid-body zero
 }
 
-// Requirement: the same call gives the same modes, bit for bit (fixed-seed start vector).
-BOOST_AUTO_TEST_CASE(sparse_modal_solver_is_deterministic) {
+BOOST_AUTO_TEST_CASE(
+    sparse_modal_solver_is_deterministic,
+    *boost::unit_test::description(
+        "the same call gives the same modes, bit for bit (fixed-seed start vector).")) {
     const Beam b;
     const ModalResult a = modal_analysis(b.stiffness, b.mass, 4, ModalSolver::sparse);
     const ModalResult c = modal_analysis(b.stiffness, b.mass, 4, ModalSolver::sparse);
@@ -69,9 +72,11 @@ BOOST_AUTO_TEST_CASE(sparse_modal_solver_is_deterministic) {
     BOOST_TEST((a.mode_shapes.array() == c.mode_shapes.array()).all());
 }
 
-// Requirement: an unconstrained body (K singular: rigid-body modes) is refused by the sparse
-// solver, whose shift-invert needs K^-1; a count outside the range is refused.
-BOOST_AUTO_TEST_CASE(sparse_modal_solver_refuses_an_unconstrained_body) {
+BOOST_AUTO_TEST_CASE(
+    sparse_modal_solver_refuses_an_unconstrained_body,
+    *boost::unit_test::description(
+        "an unconstrained body (K singular: rigid-body modes) is refused by the sparse solver, "
+        "whose shift-invert needs K^-1; a count outside the range is refused.")) {
     const Beam free(true);
     BOOST_CHECK_THROW(modal_analysis(free.stiffness, free.mass, 3, ModalSolver::sparse),
                       std::runtime_error);

@@ -54,8 +54,9 @@ struct Patch {
 
 } // namespace
 
-// Requirement: K^N is symmetric (the symmetric Nitsche form).
-BOOST_AUTO_TEST_CASE(nitsche_matrix_is_symmetric) {
+BOOST_AUTO_TEST_CASE(
+    nitsche_matrix_is_symmetric,
+    *boost::unit_test::description("K^N is symmetric (the symmetric Nitsche form).")) {
     const Patch p;
     const SparseMatrix k = nitsche_matrix(p.mls, p.pattern, p.left, p.D, p.beta, {}, 1.0);
     const SparseMatrix kt = k.transpose();
@@ -63,11 +64,13 @@ BOOST_AUTO_TEST_CASE(nitsche_matrix_is_symmetric) {
     BOOST_TEST((k - kt).norm() <= 1e-13 * k.norm());
 }
 
-// Requirement: consistency. MLS reproduces the linear field exactly with the parameters
-// u_I = u(x_I), so u^h = ubar on Gamma_u and the beta and symmetry terms cancel point by
-// point: K^N U - F^N must equal - int_Gu Phi^T sigma n dGamma, i.e. minus the traction vector
-// of the same stress on the same points (an identity of the quadrature sums, round-off only).
-BOOST_AUTO_TEST_CASE(nitsche_terms_are_consistent_with_a_reproduced_field) {
+BOOST_AUTO_TEST_CASE(
+    nitsche_terms_are_consistent_with_a_reproduced_field,
+    *boost::unit_test::description(
+        "consistency. MLS reproduces the linear field exactly with the parameters u_I = u(x_I), so "
+        "u^h = ubar on Gamma_u and the beta and symmetry terms cancel point by point: K^N U - F^N "
+        "must equal - int_Gu Phi^T sigma n dGamma, i.e. minus the traction vector of the same "
+        "stress on the same points (an identity of the quadrature sums, round-off only).")) {
     const Patch p;
     Eigen::VectorXd u(2 * p.nodes.size());
     for (int i = 0; i < p.nodes.size(); ++i)
@@ -90,10 +93,11 @@ BOOST_AUTO_TEST_CASE(nitsche_terms_are_consistent_with_a_reproduced_field) {
     BOOST_TEST(t.cwiseAbs().maxCoeff() > 1e3); // the identity is not trivially 0 = 0
 }
 
-// Requirement: the whole Nitsche problem is SPD above the coercivity threshold and the static
-// solver reports the loss of definiteness below it (beta = 1e-3 E / h: the negative
-// consistency terms dominate).
-BOOST_AUTO_TEST_CASE(nitsche_needs_a_large_enough_stabilisation) {
+BOOST_AUTO_TEST_CASE(nitsche_needs_a_large_enough_stabilisation,
+                     *boost::unit_test::description(
+                         "the whole Nitsche problem is SPD above the coercivity threshold and the "
+                         "static solver reports the loss of definiteness below it (beta = 1e-3 E / "
+                         "h: the negative consistency terms dominate).")) {
     const Patch p;
     const SparseMatrix k = stiffness_matrix(p.mls, p.pattern, p.cells, p.D, 1.0);
     BOOST_CHECK_NO_THROW(
@@ -103,8 +107,8 @@ BOOST_AUTO_TEST_CASE(nitsche_needs_a_large_enough_stabilisation) {
                       std::runtime_error);
 }
 
-// Requirement: bad input names the parameter.
-BOOST_AUTO_TEST_CASE(nitsche_refuses_non_positive_stabilisation_and_thickness) {
+BOOST_AUTO_TEST_CASE(nitsche_refuses_non_positive_stabilisation_and_thickness,
+                     *boost::unit_test::description("bad input names the parameter.")) {
     const Patch p;
     for (double beta : {0.0, -1.0, std::nan("")})
         BOOST_CHECK_THROW(nitsche_matrix(p.mls, p.pattern, p.left, p.D, beta, {}, 1.0),

@@ -54,18 +54,21 @@ void check_timoshenko_goodier(bool plane_strain) {
 }
 } // namespace
 
-// Requirement: the T&G stresses follow from the T&G displacements by Hooke's law (plane stress,
-// and plane strain with its own D matrix), satisfy equilibrium, and the end shear integrates
-// to P.
-BOOST_AUTO_TEST_CASE(timoshenko_goodier_solution_is_consistent_and_in_equilibrium) {
+BOOST_AUTO_TEST_CASE(
+    timoshenko_goodier_solution_is_consistent_and_in_equilibrium,
+    *boost::unit_test::description("the T&G stresses follow from the T&G displacements by Hooke's "
+                                   "law (plane stress, and plane strain with its own D matrix), "
+                                   "satisfy equilibrium, and the end shear integrates to P.")) {
     for (bool plane_strain : {false, true})
         BOOST_TEST_CONTEXT("plane_strain " << plane_strain) {
             check_timoshenko_goodier(plane_strain);
         }
 }
 
-// Requirement: plane strain refuses nu = 0.5 (incompressible: D is singular), plane stress not.
-BOOST_AUTO_TEST_CASE(timoshenko_goodier_poisson_ratio_range_depends_on_the_plane_condition) {
+BOOST_AUTO_TEST_CASE(
+    timoshenko_goodier_poisson_ratio_range_depends_on_the_plane_condition,
+    *boost::unit_test::description(
+        "plane strain refuses nu = 0.5 (incompressible: D is singular), plane stress not.")) {
     CantileverBeam b;
     b.poisson_ratio = 0.5;
     BOOST_CHECK_NO_THROW(timoshenko_goodier_displacement(b, 1.0, 1.0));
@@ -73,9 +76,10 @@ BOOST_AUTO_TEST_CASE(timoshenko_goodier_poisson_ratio_range_depends_on_the_plane
     BOOST_CHECK_THROW(timoshenko_goodier_displacement(b, 1.0, 1.0), std::invalid_argument);
 }
 
-// Requirement: the T&G tip deflection exceeds Euler-Bernoulli by the shear term (4 + 5 nu) D^2/(8
-// L^2).
-BOOST_AUTO_TEST_CASE(timoshenko_goodier_tip_deflection_adds_shear_to_euler_bernoulli) {
+BOOST_AUTO_TEST_CASE(
+    timoshenko_goodier_tip_deflection_adds_shear_to_euler_bernoulli,
+    *boost::unit_test::description("the T&G tip deflection exceeds Euler-Bernoulli by the shear "
+                                   "term (4 + 5 nu) D^2/(8 L^2).")) {
     const CantileverBeam b;
     const EulerBernoulliBeam e{b.length, b.youngs_modulus, b.second_moment()};
     const double ratio = timoshenko_goodier_displacement(b, b.length, 0)[1] /
@@ -84,8 +88,10 @@ BOOST_AUTO_TEST_CASE(timoshenko_goodier_tip_deflection_adds_shear_to_euler_berno
     BOOST_TEST(std::abs(ratio - 1 - shear) <= 1e-12);
 }
 
-// Requirement: Euler-Bernoulli cantilever roots are the textbook values 1.8751, 4.6941, 7.8548.
-BOOST_AUTO_TEST_CASE(euler_bernoulli_cantilever_roots_are_the_textbook_values) {
+BOOST_AUTO_TEST_CASE(
+    euler_bernoulli_cantilever_roots_are_the_textbook_values,
+    *boost::unit_test::description(
+        "Euler-Bernoulli cantilever roots are the textbook values 1.8751, 4.6941, 7.8548.")) {
     const auto z = euler_bernoulli_cantilever_eigenvalues(3);
     // Tabulated to 6 digits (e.g. Blevins, Formulas for Natural Frequency, Table 8-1).
     BOOST_TEST(std::abs(z[0] - 1.875104) <= 1e-6);
@@ -93,8 +99,10 @@ BOOST_AUTO_TEST_CASE(euler_bernoulli_cantilever_roots_are_the_textbook_values) {
     BOOST_TEST(std::abs(z[2] - 7.854757) <= 1e-6);
 }
 
-// Requirement: Timoshenko frequencies approach Euler-Bernoulli for a slender beam and lie below.
-BOOST_AUTO_TEST_CASE(timoshenko_frequencies_tend_to_euler_bernoulli_for_slender_beams) {
+BOOST_AUTO_TEST_CASE(
+    timoshenko_frequencies_tend_to_euler_bernoulli_for_slender_beams,
+    *boost::unit_test::description(
+        "Timoshenko frequencies approach Euler-Bernoulli for a slender beam and lie below.")) {
     for (double depth : {0.2, 0.01}) {
         BeamSection s;
         s.length = 1.0;
@@ -115,9 +123,11 @@ BOOST_AUTO_TEST_CASE(timoshenko_frequencies_tend_to_euler_bernoulli_for_slender_
     }
 }
 
-// Requirement: average acceleration is non-dissipative with period error ~ Omega^2/12;
-// (1.5, 0.8) damps with xi ~ (gamma - 1/2) Omega / 2; both unconditionally stable.
-BOOST_AUTO_TEST_CASE(newmark_amplification_matches_known_limits) {
+BOOST_AUTO_TEST_CASE(
+    newmark_amplification_matches_known_limits,
+    *boost::unit_test::description(
+        "average acceleration is non-dissipative with period error ~ Omega^2/12; (1.5, 0.8) damps "
+        "with xi ~ (gamma - 1/2) Omega / 2; both unconditionally stable.")) {
     // Omega >= 1e-2: as Omega -> 0 the principal pair coalesces into a defective double
     // eigenvalue 1, and the computed phase carries an error ~ eps / Omega relative to the
     // O(Omega^2) elongation (2.7e-3 relative at Omega = 1e-3).

@@ -61,9 +61,10 @@ constexpr double tol = 1e-11;
 
 } // namespace
 
-// Requirement: w(r) of eq. 6.5 (r^3 corrected) is 2/3 at r = 0, C1 at r = 1/2 and vanishes with
-// its slope at r = 1.
-BOOST_AUTO_TEST_CASE(cubic_spline_weight_is_smooth_and_vanishes_at_the_support_edge) {
+BOOST_AUTO_TEST_CASE(
+    cubic_spline_weight_is_smooth_and_vanishes_at_the_support_edge,
+    *boost::unit_test::description("w(r) of eq. 6.5 (r^3 corrected) is 2/3 at r = 0, C1 at r = 1/2 "
+                                   "and vanishes with its slope at r = 1.")) {
     BOOST_TEST(std::abs(cubic_spline(0.0).w - 2.0 / 3.0) <= 1e-15);
     const double e = 1e-12; // one-sided limits at the breakpoint
     BOOST_TEST(std::abs(cubic_spline(0.5 - e).w - cubic_spline(0.5 + e).w) <= 1e-11);
@@ -78,9 +79,10 @@ BOOST_AUTO_TEST_CASE(cubic_spline_weight_is_smooth_and_vanishes_at_the_support_e
     BOOST_TEST(std::abs(misprint_at_half - cubic_spline(0.5).w) > 0.05);
 }
 
-// Requirement: the bucket-grid range search returns exactly the nodes whose support covers
-// the point (compared with a loop over all nodes).
-BOOST_AUTO_TEST_CASE(range_search_finds_exactly_the_covering_nodes) {
+BOOST_AUTO_TEST_CASE(range_search_finds_exactly_the_covering_nodes,
+                     *boost::unit_test::description(
+                         "the bucket-grid range search returns exactly the nodes whose support "
+                         "covers the point (compared with a loop over all nodes).")) {
     const NodeSet nodes = test_nodes(true);
     std::vector<int> found;
     for (const Eigen::Vector2d& x : sample_points(300)) {
@@ -94,9 +96,10 @@ BOOST_AUTO_TEST_CASE(range_search_finds_exactly_the_covering_nodes) {
     }
 }
 
-// Requirement: sum_I phi_I(x) = 1 (partition of unity) on regular and perturbed nodes, both
-// formulations.
-BOOST_AUTO_TEST_CASE(shape_functions_form_a_partition_of_unity) {
+BOOST_AUTO_TEST_CASE(
+    shape_functions_form_a_partition_of_unity,
+    *boost::unit_test::description("sum_I phi_I(x) = 1 (partition of unity) on regular and "
+                                   "perturbed nodes, both formulations.")) {
     for (bool perturbed : {false, true}) {
         const NodeSet nodes = test_nodes(perturbed);
         for (const MlsOptions& o : {orthogonal, moment}) {
@@ -115,8 +118,10 @@ BOOST_AUTO_TEST_CASE(shape_functions_form_a_partition_of_unity) {
     }
 }
 
-// Requirement: sum_I phi_I(x) x_I = x and sum_I phi_I(x) y_I = y (linear reproduction).
-BOOST_AUTO_TEST_CASE(shape_functions_reproduce_linear_fields) {
+BOOST_AUTO_TEST_CASE(
+    shape_functions_reproduce_linear_fields,
+    *boost::unit_test::description(
+        "sum_I phi_I(x) x_I = x and sum_I phi_I(x) y_I = y (linear reproduction).")) {
     for (bool perturbed : {false, true}) {
         const NodeSet nodes = test_nodes(perturbed);
         for (const MlsOptions& o : {orthogonal, moment}) {
@@ -135,9 +140,10 @@ BOOST_AUTO_TEST_CASE(shape_functions_reproduce_linear_fields) {
     }
 }
 
-// Requirement: sum phi_I,x = 0, sum phi_I,x x_I = 1, sum phi_I,x y_I = 0 and the same for y
-// (the derivatives of the two identities above).
-BOOST_AUTO_TEST_CASE(shape_function_derivatives_satisfy_the_consistency_identities) {
+BOOST_AUTO_TEST_CASE(shape_function_derivatives_satisfy_the_consistency_identities,
+                     *boost::unit_test::description(
+                         "sum phi_I,x = 0, sum phi_I,x x_I = 1, sum phi_I,x y_I = 0 and the same "
+                         "for y (the derivatives of the two identities above).")) {
     for (bool perturbed : {false, true}) {
         const NodeSet nodes = test_nodes(perturbed);
         for (const MlsOptions& o : {orthogonal, moment}) {
@@ -160,9 +166,10 @@ BOOST_AUTO_TEST_CASE(shape_function_derivatives_satisfy_the_consistency_identiti
     }
 }
 
-// Requirement: the orthogonal (Gram-Schmidt) and moment-matrix formulations give the same
-// phi and derivatives to round-off.
-BOOST_AUTO_TEST_CASE(orthogonal_and_moment_formulations_agree_to_round_off) {
+BOOST_AUTO_TEST_CASE(
+    orthogonal_and_moment_formulations_agree_to_round_off,
+    *boost::unit_test::description("the orthogonal (Gram-Schmidt) and moment-matrix formulations "
+                                   "give the same phi and derivatives to round-off.")) {
     for (bool perturbed : {false, true}) {
         const NodeSet nodes = test_nodes(perturbed);
         const MlsApproximation a(nodes, orthogonal), b(nodes, moment);
@@ -181,8 +188,9 @@ BOOST_AUTO_TEST_CASE(orthogonal_and_moment_formulations_agree_to_round_off) {
     }
 }
 
-// Requirement: dphi/dx and dphi/dy equal central differences of phi.
-BOOST_AUTO_TEST_CASE(shape_function_derivatives_match_central_differences) {
+BOOST_AUTO_TEST_CASE(
+    shape_function_derivatives_match_central_differences,
+    *boost::unit_test::description("dphi/dx and dphi/dy equal central differences of phi.")) {
     // Step h = 1e-5 support half-widths (6.25e-6 m). Truncation error h^2/6 |phi'''| with
     // |phi'''| ~ 1/d^3 (d = 0.625 m) is ~ 3e-11 / d; round-off eps |phi| / h ~ 4e-11. Both are
     // far below the 1e-7 / spacing tolerance, which still catches any wrong term (an error in
@@ -219,9 +227,10 @@ BOOST_AUTO_TEST_CASE(shape_function_derivatives_match_central_differences) {
     }
 }
 
-// Requirement: MLS shape functions are not interpolating (phi_I(x_I) != 1), so nodal
-// parameters are not nodal displacements (thesis eq. 2.14).
-BOOST_AUTO_TEST_CASE(shape_functions_lack_the_kronecker_delta_property) {
+BOOST_AUTO_TEST_CASE(shape_functions_lack_the_kronecker_delta_property,
+                     *boost::unit_test::description(
+                         "MLS shape functions are not interpolating (phi_I(x_I) != 1), so nodal "
+                         "parameters are not nodal displacements (thesis eq. 2.14).")) {
     const NodeSet nodes = test_nodes(false);
     const MlsApproximation mls(nodes, orthogonal);
     const int centre = 3 * 9 + 4;
@@ -234,14 +243,17 @@ BOOST_AUTO_TEST_CASE(shape_functions_lack_the_kronecker_delta_property) {
     BOOST_TEST(s.size() > 1);
 }
 
-// Requirement: with d_max = 2 on a regular grid the cubic-spline weight (eq. 6.5, r = |x -
-// x_I| / (2h)) is the cubic B-spline B(t) = 2/3 - t^2 + |t|^3/2, |t| = |x - x_I|/h <= 1 (and
-// (2 - |t|)^3/6 up to 2). Away from the boundary B-splines sum to one and reproduce linear
-// fields, so MLS returns them unchanged, and their second moment is the variance of four
-// uniform [-h/2, h/2] variables: sum phi_I (x_I - x)^2 = h^2/3 exactly, for every x. The MLS
-// error of a quadratic is then a constant offset that carries no strain (the regular-grid
-// superconvergence of the h-convergence study); with d_max = 1.5 the moment ripples.
-BOOST_AUTO_TEST_CASE(regular_grid_with_d_max_2_reproduces_the_b_spline_second_moment) {
+BOOST_AUTO_TEST_CASE(
+    regular_grid_with_d_max_2_reproduces_the_b_spline_second_moment,
+    *boost::unit_test::description(
+        "with d_max = 2 on a regular grid the cubic-spline weight (eq. 6.5, r = |x - x_I| / (2h)) "
+        "is the cubic B-spline B(t) = 2/3 - t^2 + |t|^3/2, |t| = |x - x_I|/h <= 1 (and (2 - "
+        "|t|)^3/6 up to 2). Away from the boundary B-splines sum to one and reproduce linear "
+        "fields, so MLS returns them unchanged, and their second moment is the variance of four "
+        "uniform [-h/2, h/2] variables: sum phi_I (x_I - x)^2 = h^2/3 exactly, for every x. The "
+        "MLS error of a quadratic is then a constant offset that carries no strain (the "
+        "regular-grid superconvergence of the h-convergence study); with d_max = 1.5 the moment "
+        "ripples.")) {
     const double h = 1.0; // node spacing [m] of an 11 x 11 grid on [0, 10]^2
     const auto moment_range = [&](double d_max) {
         const NodeSet nodes = regular_node_grid({0, 10, 0, 10}, 11, 11, d_max);

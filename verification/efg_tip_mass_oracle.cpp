@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE efg_tip_mass_oracle
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "oracles/beam/cantilever_frequencies.hpp"
 #include "oracles/beam/cantilever_tip_mass.hpp"
 
@@ -19,6 +21,7 @@
 #include <vector>
 
 using namespace demefg::oracle;
+using demefg::verification::rejects;
 
 namespace {
 
@@ -46,22 +49,14 @@ double static_tip_deflection(const BeamSection& b, double load) {
 /// second root as mu -> inf (Blevins, Table 8-1, clamped-pinned beam: 3.926602312047919).
 constexpr double clamped_pinned_root = 3.926602312047919;
 
-/// True if f() throws std::invalid_argument whose message names `parameter`.
-bool refuses(const std::function<void()>& f, const std::string& parameter) {
-    try {
-        f();
-    } catch (const std::invalid_argument& e) {
-        return std::string(e.what()).find(parameter) != std::string::npos;
-    }
-    return false;
-}
-
 } // namespace
 
-// Requirement: without a tip mass the roots are the bare cantilever's, 1.875104068711961,
-// 4.694091132974175, 7.854757438237613, 10.99554073487547, and agree with the existing
-// Euler-Bernoulli oracle (roots and frequencies).
-BOOST_AUTO_TEST_CASE(tip_mass_roots_without_a_mass_are_the_bare_cantilever_roots) {
+BOOST_AUTO_TEST_CASE(
+    tip_mass_roots_without_a_mass_are_the_bare_cantilever_roots,
+    *boost::unit_test::description(
+        "without a tip mass the roots are the bare cantilever's, 1.875104068711961, "
+        "4.694091132974175, 7.854757438237613, 10.99554073487547, and agree with the existing "
+        "Euler-Bernoulli oracle (roots and frequencies).")) {
     // Reference roots of 1 + cos z cosh z = 0 to 16 digits (e.g. Blevins, Table 8-1).
     const std::vector<double> textbook{1.875104068711961, 4.694091132974175, 7.854757438237613,
                                        10.99554073487547};
@@ -81,10 +76,12 @@ BOOST_AUTO_TEST_CASE(tip_mass_roots_without_a_mass_are_the_bare_cantilever_roots
         BOOST_TEST(std::abs(w[k] - w_eb[k]) <= 3e-13 * w_eb[k]);
 }
 
-// Requirement: a heavy tip mass turns the first mode into a massless spring 3 E I / L^3 under M,
-// z_1 -> (3 / mu)^(1/4) with relative error -33 / (560 mu), and pins the tip for the others:
-// z_2 -> 3.9266023120 (tan z = tanh z) with error (cos r + sech r) / (mu r g'(r)).
-BOOST_AUTO_TEST_CASE(tip_mass_roots_tend_to_the_spring_mass_and_pinned_tip_limits) {
+BOOST_AUTO_TEST_CASE(
+    tip_mass_roots_tend_to_the_spring_mass_and_pinned_tip_limits,
+    *boost::unit_test::description(
+        "a heavy tip mass turns the first mode into a massless spring 3 E I / L^3 under M, z_1 -> "
+        "(3 / mu)^(1/4) with relative error -33 / (560 mu), and pins the tip for the others: z_2 "
+        "-> 3.9266023120 (tan z = tanh z) with error (cos r + sech r) / (mu r g'(r)).")) {
     // Rayleigh with the exact large-mu shape: z_1^4 = 3 / (mu + 33/140) + O(mu^-3), so
     // z_1 / (3 / mu)^(1/4) - 1 = -(1/4)(33/140) / mu + O(mu^-2) = -(33/560) / mu + O(mu^-2).
     constexpr double first_order = 33.0 / 560.0;
@@ -120,10 +117,12 @@ BOOST_AUTO_TEST_CASE(tip_mass_roots_tend_to_the_spring_mass_and_pinned_tip_limit
     BOOST_TEST(std::abs(tip_mass_cantilever_eigenvalues(1e6, 2)[1] - clamped_pinned_root) <= 2e-7);
 }
 
-// Requirement: Rayleigh's one-degree model bounds the first frequency from above, within 1.5 %
-// for any tip mass, and becomes exact, as does the first frequency, at the spring-mass limit
-// sqrt(3 E I / (M L^3)) as mu -> inf.
-BOOST_AUTO_TEST_CASE(rayleigh_tip_mass_frequency_is_a_tight_upper_bound) {
+BOOST_AUTO_TEST_CASE(
+    rayleigh_tip_mass_frequency_is_a_tight_upper_bound,
+    *boost::unit_test::description(
+        "Rayleigh's one-degree model bounds the first frequency from above, within 1.5 % for any "
+        "tip mass, and becomes exact, as does the first frequency, at the spring-mass limit sqrt(3 "
+        "E I / (M L^3)) as mu -> inf.")) {
     const BeamSection b = strip();
     const double m = beam_mass(b);
     // mu = 0: omega_R / omega_1 = sqrt(3 * 140 / 33) / z_1^2 with the textbook z_1.
@@ -162,10 +161,12 @@ BOOST_AUTO_TEST_CASE(rayleigh_tip_mass_frequency_is_a_tight_upper_bound) {
     BOOST_TEST(std::abs(omega_1 / spring_mass - (1.0 - 33.0 / 280.0 / mu)) <= 1e-11);
 }
 
-// Requirement: the modal series of the static tip deflection converges to P L^3 / (3 E I) for
-// any tip mass (within 1e-5 with 20 modes), and for the bare cantilever its remainder is
-// exactly sum_{k > n} 12 / z_k^4, the k^-4 tail with z_k = (k - 1/2) pi.
-BOOST_AUTO_TEST_CASE(tip_mass_static_series_converges_to_beam_statics) {
+BOOST_AUTO_TEST_CASE(
+    tip_mass_static_series_converges_to_beam_statics,
+    *boost::unit_test::description(
+        "the modal series of the static tip deflection converges to P L^3 / (3 E I) for any tip "
+        "mass (within 1e-5 with 20 modes), and for the bare cantilever its remainder is exactly "
+        "sum_{k > n} 12 / z_k^4, the k^-4 tail with z_k = (k - 1/2) pi.")) {
     const BeamSection b = strip();
     const double m = beam_mass(b);
     const double load = 250.0;
@@ -197,10 +198,12 @@ BOOST_AUTO_TEST_CASE(tip_mass_static_series_converges_to_beam_statics) {
     }
 }
 
-// Requirement: under a suddenly applied tip force the tip starts at rest from zero, oscillates
-// about the static deflection (its time average over many first-mode periods), and peaks at
-// between 1.9 and 2 times it in the first period (dynamic amplification 2 for one mode).
-BOOST_AUTO_TEST_CASE(tip_mass_step_response_oscillates_about_the_static_deflection) {
+BOOST_AUTO_TEST_CASE(
+    tip_mass_step_response_oscillates_about_the_static_deflection,
+    *boost::unit_test::description(
+        "under a suddenly applied tip force the tip starts at rest from zero, oscillates about the "
+        "static deflection (its time average over many first-mode periods), and peaks at between "
+        "1.9 and 2 times it in the first period (dynamic amplification 2 for one mode).")) {
     const BeamSection b = strip();
     const double tip_mass = 1.0 * beam_mass(b); // mu = 1
     const double load = 250.0;
@@ -249,16 +252,18 @@ BOOST_AUTO_TEST_CASE(tip_mass_step_response_oscillates_about_the_static_deflecti
     BOOST_TEST(peak <= 2.0 * exact, "peak / static = " << peak / exact);
 }
 
-// Requirement: non-physical input is refused with std::invalid_argument naming the parameter.
-BOOST_AUTO_TEST_CASE(tip_mass_oracle_refuses_bad_input) {
+BOOST_AUTO_TEST_CASE(
+    tip_mass_oracle_refuses_bad_input,
+    *boost::unit_test::description(
+        "non-physical input is refused with std::invalid_argument naming the parameter.")) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
     const BeamSection good = strip();
     for (double mu : {-1e-3, nan, inf})
-        BOOST_TEST(refuses([&] { tip_mass_cantilever_eigenvalues(mu, 3); }, "mass_ratio"));
+        rejects([&] { tip_mass_cantilever_eigenvalues(mu, 3); }, {"mass_ratio"});
     for (int count : {0, -2}) {
-        BOOST_TEST(refuses([&] { tip_mass_cantilever_eigenvalues(1.0, count); }, "count"));
-        BOOST_TEST(refuses([&] { tip_mass_cantilever_frequencies(good, 1.0, count); }, "count"));
+        rejects([&] { tip_mass_cantilever_eigenvalues(1.0, count); }, {"count"});
+        rejects([&] { tip_mass_cantilever_frequencies(good, 1.0, count); }, {"count"});
     }
     const auto with = [&](double BeamSection::*field, double value) {
         BeamSection b = good;
@@ -275,28 +280,27 @@ BOOST_AUTO_TEST_CASE(tip_mass_oracle_refuses_bad_input) {
         for (double value : {0.0, -1.0, nan}) {
             const BeamSection b = with(field, value);
             BOOST_TEST_CONTEXT(name << " = " << value) {
-                BOOST_TEST(refuses([&] { tip_mass_cantilever_frequencies(b, 1.0, 2); }, name));
-                BOOST_TEST(refuses([&] { rayleigh_tip_mass_frequency(b, 1.0); }, name));
-                BOOST_TEST(refuses([&] { tip_mass_static_tip_deflection(b, 1.0, 1.0, 2); }, name));
-                BOOST_TEST(refuses([&] { tip_mass_step_response(b, 1.0, 1.0, 0.1, 2); }, name));
+                rejects([&] { tip_mass_cantilever_frequencies(b, 1.0, 2); }, {name});
+                rejects([&] { rayleigh_tip_mass_frequency(b, 1.0); }, {name});
+                rejects([&] { tip_mass_static_tip_deflection(b, 1.0, 1.0, 2); }, {name});
+                rejects([&] { tip_mass_step_response(b, 1.0, 1.0, 0.1, 2); }, {name});
             }
         }
     for (double M : {-1.0, nan, inf}) {
-        BOOST_TEST(refuses([&] { tip_mass_cantilever_frequencies(good, M, 2); }, "tip_mass"));
-        BOOST_TEST(refuses([&] { rayleigh_tip_mass_frequency(good, M); }, "tip_mass"));
-        BOOST_TEST(refuses([&] { tip_mass_static_tip_deflection(good, M, 1.0, 2); }, "tip_mass"));
-        BOOST_TEST(refuses([&] { tip_mass_step_response(good, M, 1.0, 0.1, 2); }, "tip_mass"));
+        rejects([&] { tip_mass_cantilever_frequencies(good, M, 2); }, {"tip_mass"});
+        rejects([&] { rayleigh_tip_mass_frequency(good, M); }, {"tip_mass"});
+        rejects([&] { tip_mass_static_tip_deflection(good, M, 1.0, 2); }, {"tip_mass"});
+        rejects([&] { tip_mass_step_response(good, M, 1.0, 0.1, 2); }, {"tip_mass"});
     }
     for (int modes : {0, -1}) {
-        BOOST_TEST(
-            refuses([&] { tip_mass_static_tip_deflection(good, 1.0, 1.0, modes); }, "modes"));
-        BOOST_TEST(refuses([&] { tip_mass_step_response(good, 1.0, 1.0, 0.1, modes); }, "modes"));
+        rejects([&] { tip_mass_static_tip_deflection(good, 1.0, 1.0, modes); }, {"modes"});
+        rejects([&] { tip_mass_step_response(good, 1.0, 1.0, 0.1, modes); }, {"modes"});
     }
     for (double t : {-1e-9, nan, inf})
-        BOOST_TEST(refuses([&] { tip_mass_step_response(good, 1.0, 1.0, t, 2); }, "time"));
+        rejects([&] { tip_mass_step_response(good, 1.0, 1.0, t, 2); }, {"time"});
     for (double P : {nan, inf}) {
-        BOOST_TEST(refuses([&] { tip_mass_static_tip_deflection(good, 1.0, P, 2); }, "load"));
-        BOOST_TEST(refuses([&] { tip_mass_step_response(good, 1.0, P, 0.1, 2); }, "load"));
+        rejects([&] { tip_mass_static_tip_deflection(good, 1.0, P, 2); }, {"load"});
+        rejects([&] { tip_mass_step_response(good, 1.0, P, 0.1, 2); }, {"load"});
     }
     // The boundary values are allowed: no tip mass, t = 0, one mode, a negative (upward) load.
     BOOST_CHECK_NO_THROW(tip_mass_step_response(good, 0.0, -1.0, 0.0, 1));

@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE geometry_bad_input
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "geometry/broad_phase.hpp"
@@ -14,21 +16,12 @@ using namespace demefg;
 
 namespace {
 
-/// True when building the broad phase throws std::invalid_argument whose message contains
+/// Building the broad phase throws std::invalid_argument with a one-line message containing
 /// every one of `words`.
-bool rejects(std::vector<Vec<2>> x, std::vector<double> r, std::vector<std::string> words) {
+void rejects_build(std::vector<Vec<2>> x, std::vector<double> r, std::vector<std::string> words) {
     std::vector<unsigned char> fixed(x.size(), 0);
     geometry::BroadPhase<2> bp;
-    try {
-        bp.build(x, r, fixed);
-    } catch (const std::invalid_argument& e) {
-        const std::string msg = e.what();
-        BOOST_TEST_MESSAGE(msg);
-        for (const auto& w : words)
-            if (msg.find(w) == std::string::npos) return false;
-        return true;
-    }
-    return false;
+    demefg::verification::rejects([&] { bp.build(x, r, fixed); }, words);
 }
 
 const double not_a_number = std::numeric_limits<double>::quiet_NaN();
@@ -36,27 +29,34 @@ const double infinity = std::numeric_limits<double>::infinity();
 
 } // namespace
 
-// Requirement: a non-finite centre coordinate is rejected naming particle, value and range.
-BOOST_AUTO_TEST_CASE(non_finite_coordinates_are_rejected_by_name) {
-    BOOST_TEST(rejects({{0, 0}, {not_a_number, 0}}, {1e-3, 1e-3}, {"particle 1", "nan", "finite"}));
-    BOOST_TEST(rejects({{0, 0}, {0, infinity}}, {1e-3, 1e-3}, {"particle 1", "inf", "finite"}));
+BOOST_AUTO_TEST_CASE(
+    non_finite_coordinates_are_rejected_by_name,
+    *boost::unit_test::description(
+        "a non-finite centre coordinate is rejected naming particle, value and range.")) {
+    rejects_build({{0, 0}, {not_a_number, 0}}, {1e-3, 1e-3}, {"particle 1", "nan", "finite"});
+    rejects_build({{0, 0}, {0, infinity}}, {1e-3, 1e-3}, {"particle 1", "inf", "finite"});
 }
 
-// Requirement: non-finite or non-positive radii are rejected naming particle, value, range.
-BOOST_AUTO_TEST_CASE(bad_radii_are_rejected_by_name) {
-    BOOST_TEST(rejects({{0, 0}, {1, 0}}, {1e-3, 0.0}, {"particle 1", "radius 0", "> 0"}));
-    BOOST_TEST(rejects({{0, 0}, {1, 0}}, {-2e-3, 1e-3}, {"particle 0", "-0.002", "> 0"}));
-    BOOST_TEST(rejects({{0, 0}, {1, 0}}, {not_a_number, 1e-3}, {"particle 0", "nan", "finite"}));
-    BOOST_TEST(rejects({{0, 0}, {1, 0}}, {infinity, 1e-3}, {"particle 0", "inf", "finite"}));
+BOOST_AUTO_TEST_CASE(
+    bad_radii_are_rejected_by_name,
+    *boost::unit_test::description(
+        "non-finite or non-positive radii are rejected naming particle, value, range.")) {
+    rejects_build({{0, 0}, {1, 0}}, {1e-3, 0.0}, {"particle 1", "radius 0", "> 0"});
+    rejects_build({{0, 0}, {1, 0}}, {-2e-3, 1e-3}, {"particle 0", "-0.002", "> 0"});
+    rejects_build({{0, 0}, {1, 0}}, {not_a_number, 1e-3}, {"particle 0", "nan", "finite"});
+    rejects_build({{0, 0}, {1, 0}}, {infinity, 1e-3}, {"particle 0", "inf", "finite"});
 }
 
-// Requirement: arrays of different lengths are rejected, not read out of bounds.
-BOOST_AUTO_TEST_CASE(mismatched_arrays_are_rejected) {
-    BOOST_TEST(rejects({{0, 0}, {1, 0}}, {1e-3}, {"2 centres", "1 radii"}));
+BOOST_AUTO_TEST_CASE(mismatched_arrays_are_rejected,
+                     *boost::unit_test::description(
+                         "arrays of different lengths are rejected, not read out of bounds.")) {
+    rejects_build({{0, 0}, {1, 0}}, {1e-3}, {"2 centres", "1 radii"});
 }
 
-// Requirement: the grid path rejects bad input too (a large scene, one bad particle late).
-BOOST_AUTO_TEST_CASE(large_scenes_reject_a_single_bad_particle) {
+BOOST_AUTO_TEST_CASE(
+    large_scenes_reject_a_single_bad_particle,
+    *boost::unit_test::description(
+        "the grid path rejects bad input too (a large scene, one bad particle late).")) {
     std::vector<Vec<2>> x;
     std::vector<double> r;
     for (int i = 0; i < 5000; ++i) {
@@ -64,11 +64,12 @@ BOOST_AUTO_TEST_CASE(large_scenes_reject_a_single_bad_particle) {
         r.push_back(1e-3);
     }
     r[4321] = -1.0;
-    BOOST_TEST(rejects(x, r, {"particle 4321", "radius -1"}));
+    rejects_build(x, r, {"particle 4321", "radius -1"});
 }
 
-// Requirement: the solver refuses a scene with a bad particle at construction.
-BOOST_AUTO_TEST_CASE(solver_refuses_a_scene_with_a_bad_particle) {
+BOOST_AUTO_TEST_CASE(solver_refuses_a_scene_with_a_bad_particle,
+                     *boost::unit_test::description(
+                         "the solver refuses a scene with a bad particle at construction.")) {
     using namespace demefg::dem;
     Scene<3> scene;
     scene.particles.add(Vec<3>::Zero(), Vec<3>::Zero(), 1e-3, 1e-3);

@@ -39,9 +39,10 @@ template <int D> Cloud<D> cloud(std::size_t n, unsigned seed) {
 
 } // namespace
 
-// Requirement: the normal points from the partner to the particle and swapping the pair
-// flips it while the overlap stays the same, bit for bit.
-BOOST_AUTO_TEST_CASE(sphere_sphere_is_antisymmetric_in_its_normal) {
+BOOST_AUTO_TEST_CASE(sphere_sphere_is_antisymmetric_in_its_normal,
+                     *boost::unit_test::description(
+                         "the normal points from the partner to the particle and swapping the pair "
+                         "flips it while the overlap stays the same, bit for bit.")) {
     const Vec<3> a(0.1, 0.2, 0.3), b(0.1015, 0.2011, 0.2993);
     const auto g = sphere_sphere<3>(a, 1e-3, b, 2e-3), h = sphere_sphere<3>(b, 2e-3, a, 1e-3);
     BOOST_TEST(g.overlap == h.overlap);
@@ -49,15 +50,19 @@ BOOST_AUTO_TEST_CASE(sphere_sphere_is_antisymmetric_in_its_normal) {
     BOOST_TEST(g.normal.dot(a - b) > 0.0);
 }
 
-// Requirement: a disc centred on a segment gets the segment's left-hand normal and overlap r.
-BOOST_AUTO_TEST_CASE(disc_centred_on_a_segment_gets_its_left_normal) {
+BOOST_AUTO_TEST_CASE(
+    disc_centred_on_a_segment_gets_its_left_normal,
+    *boost::unit_test::description(
+        "a disc centred on a segment gets the segment's left-hand normal and overlap r.")) {
     const auto g = disc_segment(Vec<2>(0.5, 0.0), 0.1, Vec<2>(0.0, 0.0), Vec<2>(1.0, 0.0));
     BOOST_TEST(g.overlap == 0.1);
     BOOST_TEST(g.normal.y() == 1.0);
 }
 
-// Requirement: a sphere over a triangle's face sees the face; beyond an edge, the edge.
-BOOST_AUTO_TEST_CASE(sphere_triangle_finds_face_edge_and_vertex_regions) {
+BOOST_AUTO_TEST_CASE(
+    sphere_triangle_finds_face_edge_and_vertex_regions,
+    *boost::unit_test::description(
+        "a sphere over a triangle's face sees the face; beyond an edge, the edge.")) {
     const Vec<3> a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
     const auto face = sphere_triangle(Vec<3>(0.2, 0.2, 0.05), 0.1, a, b, c);
     BOOST_TEST(std::abs(face.overlap - 0.05) < 1e-15); // 0.1 - 0.05, one rounding
@@ -71,9 +76,11 @@ BOOST_AUTO_TEST_CASE(sphere_triangle_finds_face_edge_and_vertex_regions) {
     BOOST_TEST(std::abs(flat.overlap - 0.05) < 1e-15); // degenerate: the segment [a, (2,0,0)]
 }
 
-// Requirement: grid and brute force list the same pairs in the same (i, j) order, no pair of
-// two fixed particles, each pair once with i < j, in 2D and 3D, with and without a skin.
-BOOST_AUTO_TEST_CASE(grid_and_brute_force_give_identical_sorted_pairs) {
+BOOST_AUTO_TEST_CASE(
+    grid_and_brute_force_give_identical_sorted_pairs,
+    *boost::unit_test::description(
+        "grid and brute force list the same pairs in the same (i, j) order, no pair of two fixed "
+        "particles, each pair once with i < j, in 2D and 3D, with and without a skin.")) {
     for (double skin : {0.0, 5e-4}) {
         auto check = [&](const auto& c) {
             constexpr int D = std::decay_t<decltype(c.x[0])>::RowsAtCompileTime;
@@ -101,8 +108,10 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_give_identical_sorted_pairs) {
     }
 }
 
-// Requirement: `automatic` uses brute force for tiny scenes and the grid beyond the limit.
-BOOST_AUTO_TEST_CASE(broad_phase_chooses_its_method_from_the_scene_size) {
+BOOST_AUTO_TEST_CASE(
+    broad_phase_chooses_its_method_from_the_scene_size,
+    *boost::unit_test::description(
+        "`automatic` uses brute force for tiny scenes and the grid beyond the limit.")) {
     BroadPhase<2> bp;
     const auto tiny = cloud<2>(10, 3), large = cloud<2>(1000, 4);
     bp.build(tiny.x, tiny.r, tiny.fixed);
@@ -111,9 +120,10 @@ BOOST_AUTO_TEST_CASE(broad_phase_chooses_its_method_from_the_scene_size) {
     BOOST_TEST((bp.method_used() == BroadPhaseMethod::cell_grid));
 }
 
-// Requirement: once warmed up, a rebuild of the same scene allocates nothing (capacities and
-// buffer addresses unchanged).
-BOOST_AUTO_TEST_CASE(broad_phase_rebuild_allocates_nothing_once_warmed_up) {
+BOOST_AUTO_TEST_CASE(
+    broad_phase_rebuild_allocates_nothing_once_warmed_up,
+    *boost::unit_test::description("once warmed up, a rebuild of the same scene allocates nothing "
+                                   "(capacities and buffer addresses unchanged).")) {
     const auto c = cloud<3>(5000, 5);
     BroadPhase<3> bp;
     bp.build(c.x, c.r, c.fixed);
@@ -125,8 +135,10 @@ BOOST_AUTO_TEST_CASE(broad_phase_rebuild_allocates_nothing_once_warmed_up) {
     BOOST_TEST(bp.pairs().data() == data);
 }
 
-// Requirement: a polyline vertex shared by two segments is one contact (thesis Fig. 6-4).
-BOOST_AUTO_TEST_CASE(disc_on_a_polyline_vertex_is_one_contact) {
+BOOST_AUTO_TEST_CASE(
+    disc_on_a_polyline_vertex_is_one_contact,
+    *boost::unit_test::description(
+        "a polyline vertex shared by two segments is one contact (thesis Fig. 6-4).")) {
     const std::vector<Vec<2>> roof = {{-1.0, 0.0}, {0.0, 0.5}, {1.0, 0.0}};
     int n = 0;
     PolylineFeature last;
@@ -139,9 +151,11 @@ BOOST_AUTO_TEST_CASE(disc_on_a_polyline_vertex_is_one_contact) {
     BOOST_TEST(last.index == 1);
 }
 
-// Requirement: a pair that stays in contact keeps its history slot and counts its steps; the
-// pair list is rebuilt only when a particle moved more than half the skin.
-BOOST_AUTO_TEST_CASE(contact_history_persists_while_the_pair_stays_in_contact) {
+BOOST_AUTO_TEST_CASE(
+    contact_history_persists_while_the_pair_stays_in_contact,
+    *boost::unit_test::description(
+        "a pair that stays in contact keeps its history slot and counts its steps; the pair list "
+        "is rebuilt only when a particle moved more than half the skin.")) {
     using namespace demefg::dem;
     Scene<2> scene;
     // A slow disc pressed against a fixed one: the contact persists for many steps.
@@ -162,11 +176,21 @@ BOOST_AUTO_TEST_CASE(contact_history_persists_while_the_pair_stays_in_contact) {
     BOOST_TEST(solver.pair_list_builds() == 1); // moved ~5e-8 m << skin/2 = 1e-4 m
 }
 
-// Requirement: the Verlet skin changes nothing but the cost — a granular gas run with the
-// pair list rebuilt only when needed ends bit for bit where a run rebuilding every step does.
-BOOST_AUTO_TEST_CASE(verlet_skin_gives_bitwise_the_same_run_as_rebuilding_every_step) {
+BOOST_AUTO_TEST_CASE(
+    verlet_skin_and_broad_phase_method_give_bitwise_the_same_run,
+    *boost::unit_test::description(
+        "the Verlet skin and the broad-phase method change nothing but the cost: a granular gas "
+        "run with the pair list rebuilt only when needed, or rebuilt every step, built by brute "
+        "force or by the cell grid -- four code paths -- ends bit for bit at the same positions, "
+        "velocities and energy.")) {
     using namespace demefg::dem;
-    auto run = [](double skin_fraction, long& builds) {
+    using demefg::geometry::BroadPhaseMethod;
+    struct Outcome {
+        std::vector<Vec<2>> position, velocity;
+        double energy = 0;
+        long builds = 0;
+    };
+    auto run = [](double skin_fraction, BroadPhaseMethod method) {
         Scene<2> scene;
         std::mt19937_64 rng(11);
         std::uniform_real_distribution<double> jitter(-2e-4, 2e-4), speed(-0.5, 0.5);
@@ -184,6 +208,7 @@ BOOST_AUTO_TEST_CASE(verlet_skin_gives_bitwise_the_same_run_as_rebuilding_every_
         SolverOptions o;
         o.dt = 1e-5;
         o.skin_fraction = skin_fraction;
+        o.broad_phase = method;
         using Law = NormalLaw<LinearSpring, ViscousDashpot>;
         // k = 1e6 N/m: peak overlap v sqrt(m_c/k) ~ 0.1 mm at 1 m/s, dt_crit ~ 1e-4 s >> dt.
         Solver<2, Law> solver(scene, Law{{1e6}, {0.1}, TensionPolicy::full}, o);
@@ -192,21 +217,28 @@ BOOST_AUTO_TEST_CASE(verlet_skin_gives_bitwise_the_same_run_as_rebuilding_every_
             solver.step();
             contacts += solver.contacts().size();
         }
-        builds = solver.pair_list_builds();
         BOOST_TEST(contacts > 1000u); // the gas collides: the test exercises contacts
-        return scene.particles.position;
+        return Outcome{scene.particles.position, scene.particles.velocity, solver.energy().total(),
+                       solver.pair_list_builds()};
     };
-    long builds_skin = 0, builds_every = 0;
-    const auto with_skin = run(0.2, builds_skin), every_step = run(0.0, builds_every);
+    const Outcome grid_skin = run(0.2, BroadPhaseMethod::cell_grid);
+    const Outcome grid_every = run(0.0, BroadPhaseMethod::cell_grid);
+    const Outcome brute_skin = run(0.2, BroadPhaseMethod::brute_force);
+    const Outcome brute_every = run(0.0, BroadPhaseMethod::brute_force);
     // The constructor's build, then one per step but the first (positions not yet moved).
-    BOOST_TEST(builds_every == 3000);
-    BOOST_TEST(builds_skin < 3001 / 5);    // skin 2e-4 m at <= ~1 m/s: a rebuild per ~20 steps
-    BOOST_TEST((with_skin == every_step)); // bit for bit
+    BOOST_TEST(grid_every.builds == 3000);
+    BOOST_TEST(grid_skin.builds < 3001 / 5); // skin 2e-4 m at <= ~1 m/s: a rebuild per ~20 steps
+    for (const Outcome* other : {&grid_every, &brute_skin, &brute_every}) {
+        BOOST_TEST((other->position == grid_skin.position)); // bit for bit
+        BOOST_TEST((other->velocity == grid_skin.velocity));
+        BOOST_TEST(other->energy == grid_skin.energy);
+    }
 }
 
-// Requirement: carry_history copies the history of pairs present in both lists, and starts
-// new pairs from zero.
-BOOST_AUTO_TEST_CASE(carry_history_copies_surviving_pairs_and_zeroes_new_ones) {
+BOOST_AUTO_TEST_CASE(
+    carry_history_copies_surviving_pairs_and_zeroes_new_ones,
+    *boost::unit_test::description("carry_history copies the history of pairs present in both "
+                                   "lists, and starts new pairs from zero.")) {
     using namespace demefg::dem;
     ContactList<2> previous(3), current(3);
     auto set = [](Contact<2>& c, int i, PartnerKind k, int j) {
@@ -230,9 +262,11 @@ BOOST_AUTO_TEST_CASE(carry_history_copies_surviving_pairs_and_zeroes_new_ones) {
     BOOST_TEST(current[2].steps_in_contact == 1);
 }
 
-// Requirement: a sparse scene (two clusters 1 km apart: the dense grid would need ~1e11
-// cells) goes through the hashed cells and still lists exactly the brute-force pairs.
-BOOST_AUTO_TEST_CASE(hashed_cells_of_a_sparse_scene_give_the_brute_force_pairs) {
+BOOST_AUTO_TEST_CASE(
+    hashed_cells_of_a_sparse_scene_give_the_brute_force_pairs,
+    *boost::unit_test::description(
+        "a sparse scene (two clusters 1 km apart: the dense grid would need ~1e11 cells) goes "
+        "through the hashed cells and still lists exactly the brute-force pairs.")) {
     for (int d : {2, 3}) {
         auto check = [&](auto c) {
             constexpr int D = std::decay_t<decltype(c.x[0])>::RowsAtCompileTime;

@@ -10,6 +10,8 @@
 #define BOOST_TEST_MODULE oracle_selftest
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/checks.hpp"
+
 #include "oracles/common/cvode_session.hpp"
 #include "oracles/contact/contact_ode.hpp"
 #include "oracles/contact/inverse_restitution.hpp"
@@ -34,6 +36,7 @@
 namespace {
 
 using namespace demefg::oracle;
+using demefg::verification::Comparison;
 
 constexpr double pi = std::numbers::pi;
 
@@ -57,36 +60,6 @@ constexpr double smooth_ode_rel = 1e-9;
 constexpr double hertz_ode_rel = 1e-8;
 constexpr double ode_abs_floor = 1e-12; // relative to V-sized quantities, ~ 100 atol
 constexpr double closed_form_rel = 1e-14;
-
-/// Records the largest error of one compared quantity and checks each comparison against
-/// rel |expected| + abs_floor.
-class Comparison {
-  public:
-    Comparison(std::string quantity, double rel, double abs_floor)
-        : quantity_(std::move(quantity)), rel_(rel), abs_floor_(abs_floor) {}
-
-    void check(double actual, double expected, const std::string& where) {
-        const double error = std::abs(actual - expected);
-        max_error_ = std::max(max_error_, error);
-        if (expected != 0.0) max_relative_ = std::max(max_relative_, error / std::abs(expected));
-        BOOST_CHECK_MESSAGE(error <= rel_ * std::abs(expected) + abs_floor_,
-                            quantity_ << " at " << where << ": " << std::setprecision(17) << actual
-                                      << " vs " << expected << ", |error| = " << error);
-    }
-    ~Comparison() {
-        BOOST_TEST_MESSAGE(quantity_ << ": max |error| = " << std::setprecision(3) << max_error_
-                                     << ", max relative error = " << max_relative_);
-    }
-    Comparison(const Comparison&) = delete;
-    Comparison& operator=(const Comparison&) = delete;
-
-  private:
-    std::string quantity_;
-    double rel_;
-    double abs_floor_;
-    double max_error_ = 0.0;
-    double max_relative_ = 0.0;
-};
 
 std::string at(const char* name, double value) {
     std::ostringstream s;
@@ -130,16 +103,18 @@ double tsuji_alpha(double zeta, OdeDashpotStiffness dashpot_stiffness) {
 
 BOOST_AUTO_TEST_SUITE(closed_forms)
 
-// Requirement: without damping every restitution law returns e = 1.
-BOOST_AUTO_TEST_CASE(elastic_linear_restitution_is_one) {
+BOOST_AUTO_TEST_CASE(
+    elastic_linear_restitution_is_one,
+    *boost::unit_test::description("without damping every restitution law returns e = 1.")) {
     BOOST_TEST(kawaguchi_restitution(0.0) == 1.0);
     BOOST_TEST(linear_no_tension_restitution(0.0) == 1.0);
     BOOST_TEST(antypov_elliott_restitution(0.0) == 1.0);
     BOOST_TEST(kawaguchi_damping_ratio(1.0) == 0.0);
 }
 
-// Requirement: kawaguchi_damping_ratio inverts kawaguchi_restitution to round-off.
-BOOST_AUTO_TEST_CASE(kawaguchi_and_its_inverse_round_trip) {
+BOOST_AUTO_TEST_CASE(kawaguchi_and_its_inverse_round_trip,
+                     *boost::unit_test::description(
+                         "kawaguchi_damping_ratio inverts kawaguchi_restitution to round-off.")) {
     Comparison zeta_round_trip("zeta -> e -> zeta", 1e-14, 1e-16);
     for (double zeta = 0.0; zeta < 0.99; zeta += 0.01) {
         zeta_round_trip.check(kawaguchi_damping_ratio(kawaguchi_restitution(zeta)), zeta,
@@ -156,8 +131,9 @@ BOOST_AUTO_TEST_CASE(kawaguchi_and_its_inverse_round_trip) {
     }
 }
 
-// Requirement: e decreases strictly with the damping ratio on every branch.
-BOOST_AUTO_TEST_CASE(restitution_decreases_monotonically_with_damping) {
+BOOST_AUTO_TEST_CASE(restitution_decreases_monotonically_with_damping,
+                     *boost::unit_test::description(
+                         "e decreases strictly with the damping ratio on every branch.")) {
     double previous = kawaguchi_restitution(0.0);
     for (double zeta = 0.01; zeta < 0.995; zeta += 0.01) {
         const double e = kawaguchi_restitution(zeta);
@@ -172,9 +148,11 @@ BOOST_AUTO_TEST_CASE(restitution_decreases_monotonically_with_damping) {
     }
 }
 
-// Requirement: the no_tension law is continuous across zeta = 1 (e(1) = e^-2,
-// t_c = 2/omega0) and agrees with the closed forms on either side of the series window.
-BOOST_AUTO_TEST_CASE(no_tension_restitution_is_continuous_across_critical_damping) {
+BOOST_AUTO_TEST_CASE(
+    no_tension_restitution_is_continuous_across_critical_damping,
+    *boost::unit_test::description(
+        "the no_tension law is continuous across zeta = 1 (e(1) = e^-2, t_c = 2/omega0) and agrees "
+        "with the closed forms on either side of the series window.")) {
     const double omega = linear_natural_frequency();
     BOOST_TEST(std::abs(linear_no_tension_restitution(1.0) - std::exp(-2.0)) <= 1e-16);
     BOOST_TEST(std::abs(linear_no_tension_contact_duration(1.0, omega) * omega - 2.0) <= 4e-16);
@@ -201,9 +179,11 @@ BOOST_AUTO_TEST_CASE(no_tension_restitution_is_continuous_across_critical_dampin
     }
 }
 
-// Requirement: the no_tension law equals the arctan form of Schwager & Poeschel (2007)
-// quoted in DESIGN.md §9 on both sides of zeta = 1/sqrt(2), with e = exp(-beta t_c).
-BOOST_AUTO_TEST_CASE(no_tension_law_matches_schwager_poeschel_arctan_form) {
+BOOST_AUTO_TEST_CASE(
+    no_tension_law_matches_schwager_poeschel_arctan_form,
+    *boost::unit_test::description(
+        "the no_tension law equals the arctan form of Schwager & Poeschel (2007) quoted in "
+        "DESIGN.md §9 on both sides of zeta = 1/sqrt(2), with e = exp(-beta t_c).")) {
     const double omega0 = linear_natural_frequency();
     Comparison duration("t_c vs arctan form", 1e-13, 0.0);
     Comparison restitution("e vs exp(-beta t_c)", 1e-13, 0.0);
@@ -220,10 +200,11 @@ BOOST_AUTO_TEST_CASE(no_tension_law_matches_schwager_poeschel_arctan_form) {
     }
 }
 
-// Requirement: t_c V / delta_max = 2 int_0^1 dx / sqrt(1 - x^{5/2}) is 2.9432 (Johnson
-// 1985) to 4 decimals and 2 sqrt(pi) Gamma(7/5) / Gamma(9/10) exactly, and
-// t_c = 2.8683 (m*^2 / (R* E*^2 V))^{1/5} (DESIGN.md §9).
-BOOST_AUTO_TEST_CASE(hertz_contact_time_constant_is_2_9432) {
+BOOST_AUTO_TEST_CASE(hertz_contact_time_constant_is_2_9432,
+                     *boost::unit_test::description(
+                         "t_c V / delta_max = 2 int_0^1 dx / sqrt(1 - x^{5/2}) is 2.9432 (Johnson "
+                         "1985) to 4 decimals and 2 sqrt(pi) Gamma(7/5) / Gamma(9/10) exactly, and "
+                         "t_c = 2.8683 (m*^2 / (R* E*^2 V))^{1/5} (DESIGN.md §9).")) {
     const double modulus = 1e9;
     const double radius = sphere_radius;
     const HertzImpact impact = hertz_impact(modulus, radius, sphere_mass, drop_speed);
@@ -240,9 +221,11 @@ BOOST_AUTO_TEST_CASE(hertz_contact_time_constant_is_2_9432) {
     BOOST_TEST(std::abs(impact.contact_duration / scale - 2.8683) <= 0.5e-4);
 }
 
-// Requirement: the Hertz impact result balances the energy, m V^2/2 = (8/15) E* sqrt(R*)
-// delta_max^{5/2}, and its peak force is the Hertz law at the peak overlap.
-BOOST_AUTO_TEST_CASE(hertz_impact_balances_energy_and_force) {
+BOOST_AUTO_TEST_CASE(
+    hertz_impact_balances_energy_and_force,
+    *boost::unit_test::description(
+        "the Hertz impact result balances the energy, m V^2/2 = (8/15) E* sqrt(R*) "
+        "delta_max^{5/2}, and its peak force is the Hertz law at the peak overlap.")) {
     const double modulus = 2.5e8;
     const HertzImpact impact = hertz_impact(modulus, sphere_radius, sphere_mass, drop_speed);
     const double stiffness = 4.0 / 3.0 * modulus * std::sqrt(sphere_radius);
@@ -253,9 +236,10 @@ BOOST_AUTO_TEST_CASE(hertz_impact_balances_energy_and_force) {
     BOOST_TEST(std::abs(impact.max_force - force) <= closed_form_rel * force);
 }
 
-// Requirement: k_H (PFC) = (4/3) E* sqrt(R*) for two like spheres, E* = E / (2 (1 - nu^2)),
-// R* = R/2, E = 2 G (1 + nu).
-BOOST_AUTO_TEST_CASE(pfc_hertz_stiffness_equals_hertz_law_for_like_spheres) {
+BOOST_AUTO_TEST_CASE(
+    pfc_hertz_stiffness_equals_hertz_law_for_like_spheres,
+    *boost::unit_test::description("k_H (PFC) = (4/3) E* sqrt(R*) for two like spheres, E* = E / "
+                                   "(2 (1 - nu^2)), R* = R/2, E = 2 G (1 + nu).")) {
     Comparison stiffness("k_H", closed_form_rel, 0.0);
     for (double nu : {-0.5, 0.0, 0.25, 0.3, 0.5}) {
         for (double shear : {3e7, 3e10}) {
@@ -273,11 +257,13 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(contact_ode)
 
-// Requirement: the ODE (g = 0, linear, full) reproduces Kawaguchi's e, the duration
-// pi/omega_d, and the peaks: delta_max = (V/omega0) exp(-zeta psi/sqrt(1-zeta^2)) at
-// omega_d t = psi = acos(zeta); F_max = m V omega0 exp(-zeta (3 psi - pi)/sqrt(1-zeta^2))
-// for zeta < 1/2 (where d^3 delta/dt^3 = 0), else the touch force 2 zeta m omega0 V.
-BOOST_AUTO_TEST_CASE(ode_linear_full_reproduces_kawaguchi) {
+BOOST_AUTO_TEST_CASE(
+    ode_linear_full_reproduces_kawaguchi,
+    *boost::unit_test::description(
+        "the ODE (g = 0, linear, full) reproduces Kawaguchi's e, the duration pi/omega_d, and the "
+        "peaks: delta_max = (V/omega0) exp(-zeta psi/sqrt(1-zeta^2)) at omega_d t = psi = "
+        "acos(zeta); F_max = m V omega0 exp(-zeta (3 psi - pi)/sqrt(1-zeta^2)) for zeta < 1/2 "
+        "(where d^3 delta/dt^3 = 0), else the touch force 2 zeta m omega0 V.")) {
     const double omega0 = linear_natural_frequency();
     Comparison restitution("linear full e", smooth_ode_rel, ode_abs_floor);
     Comparison duration("linear full t_c", smooth_ode_rel, 0.0);
@@ -300,9 +286,11 @@ BOOST_AUTO_TEST_CASE(ode_linear_full_reproduces_kawaguchi) {
     }
 }
 
-// Requirement: the ODE (g = 0, linear, no_tension) reproduces linear_no_tension_restitution
-// and its duration on the under-, critically and over-damped branches.
-BOOST_AUTO_TEST_CASE(ode_linear_no_tension_reproduces_closed_form) {
+BOOST_AUTO_TEST_CASE(
+    ode_linear_no_tension_reproduces_closed_form,
+    *boost::unit_test::description(
+        "the ODE (g = 0, linear, no_tension) reproduces linear_no_tension_restitution and its "
+        "duration on the under-, critically and over-damped branches.")) {
     const double omega0 = linear_natural_frequency();
     Comparison restitution("linear no_tension e", smooth_ode_rel, ode_abs_floor);
     Comparison duration("linear no_tension t_c", smooth_ode_rel, 0.0);
@@ -316,9 +304,10 @@ BOOST_AUTO_TEST_CASE(ode_linear_no_tension_reproduces_closed_form) {
     }
 }
 
-// Requirement: a linear stiffness-proportional dashpot beta k is the viscous one with
-// zeta = beta omega0 / 2.
-BOOST_AUTO_TEST_CASE(ode_stiffness_proportional_linear_dashpot_is_viscous) {
+BOOST_AUTO_TEST_CASE(
+    ode_stiffness_proportional_linear_dashpot_is_viscous,
+    *boost::unit_test::description("a linear stiffness-proportional dashpot beta k is the viscous "
+                                   "one with zeta = beta omega0 / 2.")) {
     const double omega0 = linear_natural_frequency();
     Comparison restitution("linear beta-dashpot e", smooth_ode_rel, ode_abs_floor);
     for (double zeta : {0.1, 0.4}) {
@@ -330,9 +319,11 @@ BOOST_AUTO_TEST_CASE(ode_stiffness_proportional_linear_dashpot_is_viscous) {
     }
 }
 
-// Requirement: Hertz + viscous dashpot ending at delta = 0 matches Antypov & Elliott (2011)
-// with alpha = sqrt(6) zeta (tangent) and alpha = 2 zeta (secant).
-BOOST_AUTO_TEST_CASE(ode_hertz_viscous_full_matches_antypov_elliott) {
+BOOST_AUTO_TEST_CASE(
+    ode_hertz_viscous_full_matches_antypov_elliott,
+    *boost::unit_test::description(
+        "Hertz + viscous dashpot ending at delta = 0 matches Antypov & Elliott (2011) with alpha = "
+        "sqrt(6) zeta (tangent) and alpha = 2 zeta (secant).")) {
     Comparison restitution("Hertz viscous full e", hertz_ode_rel, ode_abs_floor);
     for (auto stiffness : {OdeDashpotStiffness::tangent, OdeDashpotStiffness::secant}) {
         for (double zeta : {0.05, 0.2, 0.4, 0.6, 0.8}) {
@@ -347,12 +338,14 @@ BOOST_AUTO_TEST_CASE(ode_hertz_viscous_full_matches_antypov_elliott) {
     }
 }
 
-// Requirement: Hertz + viscous dashpot with no_tension matches the linear no_tension law at
-// zeta_eff = alpha / sqrt(5). Derivation: delta = A x^{4/5} maps the phase-plane equation
-// v dv/d delta = -(alpha sqrt(k/m) delta^{1/4} v + (k/m) delta^{3/2}) onto the linear
-// oscillator's, v dv/dx = -(2 zeta_eff w v + w^2 x), with zeta_eff = alpha/sqrt(5) (the
-// substitution behind Antypov & Elliott 2011), and F = 0 onto the linear F = 0.
-BOOST_AUTO_TEST_CASE(ode_hertz_viscous_no_tension_matches_phase_plane_mapping) {
+BOOST_AUTO_TEST_CASE(
+    ode_hertz_viscous_no_tension_matches_phase_plane_mapping,
+    *boost::unit_test::description(
+        "Hertz + viscous dashpot with no_tension matches the linear no_tension law at zeta_eff = "
+        "alpha / sqrt(5). Derivation: delta = A x^{4/5} maps the phase-plane equation v dv/d delta "
+        "= -(alpha sqrt(k/m) delta^{1/4} v + (k/m) delta^{3/2}) onto the linear oscillator's, v "
+        "dv/dx = -(2 zeta_eff w v + w^2 x), with zeta_eff = alpha/sqrt(5) (the substitution behind "
+        "Antypov & Elliott 2011), and F = 0 onto the linear F = 0.")) {
     Comparison restitution("Hertz viscous no_tension e", smooth_ode_rel, ode_abs_floor);
     for (auto stiffness : {OdeDashpotStiffness::tangent, OdeDashpotStiffness::secant}) {
         for (double zeta : {0.05, 0.3, 0.6, 0.9, 1.2}) {
@@ -365,8 +358,9 @@ BOOST_AUTO_TEST_CASE(ode_hertz_viscous_no_tension_matches_phase_plane_mapping) {
     }
 }
 
-// Requirement: e of Hertz + viscous dashpot does not depend on V, k_H or m.
-BOOST_AUTO_TEST_CASE(hertz_viscous_restitution_is_scale_invariant) {
+BOOST_AUTO_TEST_CASE(hertz_viscous_restitution_is_scale_invariant,
+                     *boost::unit_test::description(
+                         "e of Hertz + viscous dashpot does not depend on V, k_H or m.")) {
     const ContactOdeInput base = hertz_contact(0.3, OdeDashpotStiffness::tangent, OdeTension::full);
     const double e_base = solve_contact_ode(base).restitution_coefficient;
     Comparison invariance("Hertz viscous e under scaling", hertz_ode_rel, ode_abs_floor);
@@ -386,9 +380,10 @@ BOOST_AUTO_TEST_CASE(hertz_viscous_restitution_is_scale_invariant) {
     }
 }
 
-// Requirement: the elastic Hertz ODE reproduces Hertz impact theory (peak overlap, peak
-// force, duration, e = 1) with E* sqrt(R*) = (3/4) k_H and m* = m.
-BOOST_AUTO_TEST_CASE(ode_hertz_elastic_matches_hertz_impact) {
+BOOST_AUTO_TEST_CASE(ode_hertz_elastic_matches_hertz_impact,
+                     *boost::unit_test::description(
+                         "the elastic Hertz ODE reproduces Hertz impact theory (peak overlap, peak "
+                         "force, duration, e = 1) with E* sqrt(R*) = (3/4) k_H and m* = m.")) {
     Comparison overlap("Hertz elastic delta_max", hertz_ode_rel, 0.0);
     Comparison force("Hertz elastic F_max", hertz_ode_rel, 0.0);
     Comparison duration("Hertz elastic t_c", hertz_ode_rel, 0.0);
@@ -407,8 +402,10 @@ BOOST_AUTO_TEST_CASE(ode_hertz_elastic_matches_hertz_impact) {
     }
 }
 
-// Requirement: the elastic Hertz contact time scales as V^(-1/5) (fitted log-log slope).
-BOOST_AUTO_TEST_CASE(hertz_contact_time_scales_as_speed_to_minus_one_fifth) {
+BOOST_AUTO_TEST_CASE(
+    hertz_contact_time_scales_as_speed_to_minus_one_fifth,
+    *boost::unit_test::description(
+        "the elastic Hertz contact time scales as V^(-1/5) (fitted log-log slope).")) {
     std::vector<double> log_speed, log_time;
     for (double speed : {0.1, 1.0, 10.0}) {
         ContactOdeInput input = hertz_contact(0.0, OdeDashpotStiffness::tangent, OdeTension::full);
@@ -432,10 +429,11 @@ BOOST_AUTO_TEST_CASE(hertz_contact_time_scales_as_speed_to_minus_one_fifth) {
     BOOST_TEST(std::abs(slope + 0.2) <= hertz_ode_rel);
 }
 
-// Requirement: a body that cannot leave the contact is reported by std::runtime_error, not
-// by a restitution: gravity holding it (full and no_tension) and the over-damped linear
-// `full` contact, whose overlap only tends to zero.
-BOOST_AUTO_TEST_CASE(ode_reports_a_body_at_rest_in_contact) {
+BOOST_AUTO_TEST_CASE(ode_reports_a_body_at_rest_in_contact,
+                     *boost::unit_test::description(
+                         "a body that cannot leave the contact is reported by std::runtime_error, "
+                         "not by a restitution: gravity holding it (full and no_tension) and the "
+                         "over-damped linear `full` contact, whose overlap only tends to zero.")) {
     ContactOdeInput held = linear_contact(0.3, OdeTension::full);
     held.gravity = 1e4; // static overlap m g / k far beyond the rebound
     BOOST_CHECK_THROW(solve_contact_ode(held), std::runtime_error);
@@ -455,8 +453,10 @@ BOOST_AUTO_TEST_CASE(ode_reports_a_body_at_rest_in_contact) {
     BOOST_TEST(e > 0.0);
 }
 
-// Requirement: a failing CVODE call throws std::runtime_error naming the function and flag.
-BOOST_AUTO_TEST_CASE(cvode_failure_names_the_function) {
+BOOST_AUTO_TEST_CASE(
+    cvode_failure_names_the_function,
+    *boost::unit_test::description(
+        "a failing CVODE call throws std::runtime_error naming the function and flag.")) {
     const auto failing_rhs = [](double, N_Vector, N_Vector, void*) -> int {
         return -1; // unrecoverable
     };
@@ -472,40 +472,13 @@ BOOST_AUTO_TEST_CASE(cvode_failure_names_the_function) {
     }
 }
 
-// Requirement: one ODE contact is cheap (time reported, never asserted).
-BOOST_AUTO_TEST_CASE(ode_call_time_is_reported) {
-    constexpr int repetitions = 100;
-    const std::array<std::pair<const char*, ContactOdeInput>, 3> cases{{
-        {"linear viscous full", linear_contact(0.3, OdeTension::full)},
-        {"Hertz elastic full",
-         [] {
-             ContactOdeInput input =
-                 hertz_contact(0.0, OdeDashpotStiffness::tangent, OdeTension::full);
-             input.dashpot = OdeDashpot::none;
-             return input;
-         }()},
-        {"Hertz viscous full", hertz_contact(0.3, OdeDashpotStiffness::tangent, OdeTension::full)},
-    }};
-    for (const auto& [name, input] : cases) {
-        long steps = solve_contact_ode(input).steps; // warm-up
-        const auto start = std::chrono::steady_clock::now();
-        for (int i = 0; i < repetitions; ++i)
-            steps = solve_contact_ode(input).steps;
-        const std::chrono::duration<double, std::micro> elapsed =
-            std::chrono::steady_clock::now() - start;
-        BOOST_TEST(steps > 0);
-        BOOST_TEST_MESSAGE(name << " at rtol " << input.relative_tolerance << ": "
-                                << std::setprecision(3) << elapsed.count() / repetitions
-                                << " us per call, " << steps << " CVODE steps");
-    }
-}
-
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(inverse_restitution)
 
-// Requirement: Brent recovers Kawaguchi's zeta as its closed-form inverse does.
-BOOST_AUTO_TEST_CASE(brent_recovers_kawaguchi_damping_ratio) {
+BOOST_AUTO_TEST_CASE(brent_recovers_kawaguchi_damping_ratio,
+                     *boost::unit_test::description(
+                         "Brent recovers Kawaguchi's zeta as its closed-form inverse does.")) {
     Comparison zeta("Brent zeta (Kawaguchi)", 0.0, 1e-12);
     for (double e : {1e-4, 0.1, 0.3, 0.49, 0.7, 0.9, 0.999}) {
         zeta.check(damping_ratio_for_restitution(kawaguchi_restitution, e, 0.0, 0.99),
@@ -513,8 +486,9 @@ BOOST_AUTO_TEST_CASE(brent_recovers_kawaguchi_damping_ratio) {
     }
 }
 
-// Requirement: Brent recovers zeta on every branch of the no_tension law.
-BOOST_AUTO_TEST_CASE(brent_recovers_no_tension_damping_ratio) {
+BOOST_AUTO_TEST_CASE(
+    brent_recovers_no_tension_damping_ratio,
+    *boost::unit_test::description("Brent recovers zeta on every branch of the no_tension law.")) {
     Comparison zeta("Brent zeta (no_tension)", 0.0, 1e-12);
     for (double z : {0.1, 0.5, 0.7071, 0.9, 1.0, 1.7, 4.0}) {
         zeta.check(damping_ratio_for_restitution(linear_no_tension_restitution,
@@ -523,8 +497,10 @@ BOOST_AUTO_TEST_CASE(brent_recovers_no_tension_damping_ratio) {
     }
 }
 
-// Requirement: Brent on the Hertz ODE recovers the Antypov-Elliott damping for e = 0.5.
-BOOST_AUTO_TEST_CASE(brent_on_the_hertz_ode_recovers_antypov_elliott_damping) {
+BOOST_AUTO_TEST_CASE(
+    brent_on_the_hertz_ode_recovers_antypov_elliott_damping,
+    *boost::unit_test::description(
+        "Brent on the Hertz ODE recovers the Antypov-Elliott damping for e = 0.5.")) {
     const double e = 0.5;
     const auto ode_restitution = [](double zeta) {
         return solve_contact_ode(
@@ -538,9 +514,11 @@ BOOST_AUTO_TEST_CASE(brent_on_the_hertz_ode_recovers_antypov_elliott_damping) {
     BOOST_TEST(error <= hertz_ode_rel);
 }
 
-// Requirement: an e outside the bracket throws std::invalid_argument naming e; an exception
-// inside the restitution function reaches the caller unchanged.
-BOOST_AUTO_TEST_CASE(brent_throws_on_an_unbracketed_restitution) {
+BOOST_AUTO_TEST_CASE(
+    brent_throws_on_an_unbracketed_restitution,
+    *boost::unit_test::description(
+        "an e outside the bracket throws std::invalid_argument naming e; an exception inside the "
+        "restitution function reaches the caller unchanged.")) {
     BOOST_CHECK_THROW(damping_ratio_for_restitution(kawaguchi_restitution, 1.5, 0.0, 0.9),
                       std::invalid_argument);
     BOOST_CHECK_THROW(damping_ratio_for_restitution(kawaguchi_restitution, 1e-30, 0.0, 0.9),
@@ -563,9 +541,10 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(stability)
 
-// Requirement: the lagged-dashpot limit is omega dt = 2 (sqrt(1 + zeta^2) - zeta) and the
-// time-centred one omega dt = 2.
-BOOST_AUTO_TEST_CASE(critical_step_matches_the_jury_limit) {
+BOOST_AUTO_TEST_CASE(
+    critical_step_matches_the_jury_limit,
+    *boost::unit_test::description("the lagged-dashpot limit is omega dt = 2 (sqrt(1 + zeta^2) - "
+                                   "zeta) and the time-centred one omega dt = 2.")) {
     const double omega = 2.0 * pi * 1e3;
     Comparison lagged("lagged critical step", 1e-12, 0.0);
     Comparison centred("time-centred critical step", closed_form_rel, 0.0);
@@ -577,8 +556,10 @@ BOOST_AUTO_TEST_CASE(critical_step_matches_the_jury_limit) {
     }
 }
 
-// Requirement: the spectral radius is <= 1 just below the limit and > 1 just above it.
-BOOST_AUTO_TEST_CASE(spectral_radius_crosses_one_at_the_limit) {
+BOOST_AUTO_TEST_CASE(
+    spectral_radius_crosses_one_at_the_limit,
+    *boost::unit_test::description(
+        "the spectral radius is <= 1 just below the limit and > 1 just above it.")) {
     constexpr double margin = 1e-6;
     const double omega = 1.0;
     for (auto velocity : {DampingVelocity::lagged, DampingVelocity::time_centred}) {
@@ -596,9 +577,10 @@ BOOST_AUTO_TEST_CASE(spectral_radius_crosses_one_at_the_limit) {
     BOOST_TEST(central_difference_spectral_radius(1.0, 0.0, DampingVelocity::lagged) == 1.0);
 }
 
-// Requirement: iterating the recurrence itself for 1e4 steps grows above the limit and
-// stays bounded below it (1 % either side).
-BOOST_AUTO_TEST_CASE(recurrence_grows_above_the_limit_and_stays_bounded_below) {
+BOOST_AUTO_TEST_CASE(
+    recurrence_grows_above_the_limit_and_stays_bounded_below,
+    *boost::unit_test::description("iterating the recurrence itself for 1e4 steps grows above the "
+                                   "limit and stays bounded below it (1 % either side).")) {
     constexpr int steps = 10000;
     constexpr double margin = 1e-2;
     constexpr double bounded = 1e2; // max |x| / |x0| allowed below the limit
@@ -641,8 +623,10 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(bad_input)
 
-// Requirement: non-physical arguments throw std::invalid_argument naming the argument.
-BOOST_AUTO_TEST_CASE(bad_input_throws_invalid_argument) {
+BOOST_AUTO_TEST_CASE(
+    bad_input_throws_invalid_argument,
+    *boost::unit_test::description(
+        "non-physical arguments throw std::invalid_argument naming the argument.")) {
     BOOST_CHECK_THROW(kawaguchi_restitution(-0.1), std::invalid_argument);
     BOOST_CHECK_THROW(kawaguchi_restitution(1.0), std::invalid_argument);
     BOOST_CHECK_THROW(kawaguchi_restitution(std::nan("")), std::invalid_argument);

@@ -17,12 +17,12 @@
 //   tested). The energy ledger per base disc follows thesis eq. 5.39-5.41 (mechanical energy
 //   E_m = E_k + E_s + U, dashpot energy E_beta, total E_t = E_m + E_beta).
 // Oracle: a hard disc (no overlap) as a hybrid system integrated by SUNDIALS CVODE with root
-//   functions (oracles/asperity_event_driven.hpp): flight, sliding, collisions v_n -> -e v_n,
+//   functions (oracles/asperity/event_driven.hpp): flight, sliding, collisions v_n -> -e v_n,
 //   lift-off, transfer, reversal, chattering ended below a rebound normal speed of 1e-5 m/s,
 //   rest detected. e is given, or from beta_n by Kawaguchi et al. (1992) (thesis eq. 5.21 with
 //   its minus sign restored) or by the Hertz + viscous dashpot relation of Antypov & Elliott
 //   (2011) with alpha = sqrt(6) beta_n (restitution_from). The thesis's own fixed-step
-//   algorithm (eq. 5.4-5.38, corrected; oracles/asperity_stepped.hpp) is the second reference.
+//   algorithm (eq. 5.4-5.38, corrected; oracles/asperity/stepped.hpp) is the second reference.
 // Compared: rest_valley (exactly), rest_x, travel_distance, time_to_rest, collision_count,
 //   energy_dissipated; the horizontal velocity and the energies against distance. Error
 //   model: the DEM differs from the hard disc by its overlap delta ~ (m v_n^2/k_H)^(2/5) and

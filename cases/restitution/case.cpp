@@ -12,8 +12,8 @@
 //   =====O===== rigid base (plane; a segment in 2D)
 //
 // Oracle: the one-contact ODE m delta'' = m g - F(delta, delta') integrated by SUNDIALS CVODE
-//   to rtol 1e-12 with root functions for the end of contact (oracles/contact_ode.hpp); with
-//   g = 0 the closed forms: Kawaguchi et al. (1992) e = exp(-zeta pi / sqrt(1 - zeta^2))
+//   to rtol 1e-12 with root functions for the end of contact (oracles/contact/contact_ode.hpp);
+//   with g = 0 the closed forms: Kawaguchi et al. (1992) e = exp(-zeta pi / sqrt(1 - zeta^2))
 //   (thesis eq. 4.1) for linear `full`, Schwager & Poeschel (2007) for linear `no_tension`,
 //   Antypov & Elliott (2011) for Hertz + viscous `full`.
 // Compared: restitution_coefficient e = |normal velocity out / in| (a velocity ratio),
@@ -22,6 +22,7 @@
 //   ledger. Error model: the central-difference step samples a force that switches on at
 //   the touch and (with a dashpot) jumps, so e converges at first order in dt for damped
 //   contacts and at second order for elastic ones; the studies measure the order.
+// The kernel run: cases/restitution/drop.cpp.
 // Labels: verification (restitution studies), stress (bad input, stability).
 // Sample runs:
 //   demefg run restitution
@@ -35,9 +36,8 @@
 
 #include "dem/contact_duration.hpp"
 #include "dem/contact_parameters.hpp"
-#include "dem/normal_law.hpp"
-#include "dem/solver.hpp"
-#include "dem/vtk_writer.hpp"
+#include "dem/particles.hpp"
+#include "dem/stability.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -203,173 +203,6 @@ RestitutionSetup restitution_setup(const Parameters& p) {
                  "dt = " + format_number(s.dt) + " s is above the central-difference limit " +
                      format_number(s.stable_dt) + " s");
     return s;
-}
-
-namespace {
-
-// Call f with the normal law of the set-up, so the step loop is compiled for it.
-template <class F> RestitutionMeasurement with_normal_law(const RestitutionSetup& s, F&& f) {
-    using namespace dem;
-    const TensionPolicy tension = s.no_tension ? TensionPolicy::no_tension : TensionPolicy::full;
-    auto with_spring = [&](auto spring) {
-        using Spring = decltype(spring);
-        if (s.dashpot == DashpotModel::stiffness_proportional)
-            return f(NormalLaw<Spring, StiffnessProportionalDashpot>{
-                spring, {s.stiffness_damping}, tension});
-        if (s.damping_ratio == 0.0) // elastic: no dashpot is evaluated at all
-            return f(NormalLaw<Spring, NoDashpot>{spring, {}, tension});
-        return f(NormalLaw<Spring, ViscousDashpot>{
-            spring,
-            {s.damping_ratio,
-             s.secant_dashpot ? DashpotStiffness::secant : DashpotStiffness::tangent},
-            tension});
-    };
-    if (s.spring == SpringModel::linear) return with_spring(LinearSpring{s.stiffness});
-    return with_spring(HertzSpring{s.stiffness});
-}
-
-// The drop: start a few steps above the base with the free-fall speed it has there, step
-// until the contact ends, and read e, the duration, the peaks and the ledger off the run.
-//
-// Between two levels t_{n-1} and t_n the leapfrog moves the bead in free flight (the forces
-// act at the levels only), v(t) = v^{n-1/2} - g (t - t_{n-1/2}); the touch and the end of
-// contact are interpolated inside such a step, so the measured speeds are those of the
-// discrete trajectory at the events and the error of e is the integrator's, not the
-// sampling of the events.
-template <int D, class Law>
-RestitutionMeasurement drop(const RestitutionSetup& s, const Law& law, const DemControls& ctl,
-                            Table* history) {
-    using demefg::Vec;
-    const auto clock_start = std::chrono::steady_clock::now();
-    const double V = s.impact_speed, g = s.gravity, dt = s.dt, r = s.radius;
-    // Start so that the touch falls exactly half-way between two levels (t_in = 3.5 dt):
-    // the phase of the touch inside a step is then the same for every dt, and convergence
-    // sweeps see the integrator's error rather than a phase that jumps with dt (the spread
-    // over phases is measured in the dt-convergence study). Speed at the touch is V.
-    const double t_touch = (3.0 + ctl.touch_phase) * dt;
-    const double gap = V * t_touch - 0.5 * g * t_touch * t_touch;
-    const double start_speed = V - g * t_touch;
-    if (!(gap > 0.0 && start_speed >= 0.0))
-        throw UsageError("impact_velocity = " + format_number(V) +
-                         " m/s is too small for the time step (it must exceed 3.5 g dt = " +
-                         format_number(3.5 * g * dt) + " m/s)");
-
-    dem::Scene<D> scene;
-    scene.thickness = s.thickness;
-    const Vec<D> up = Vec<D>::Unit(D - 1);
-    scene.gravity = -g * up;
-    scene.particles.add((r + gap) * up, -start_speed * up, r, s.mass);
-    if constexpr (D == 2)
-        scene.segments.push_back({Vec<2>(-1.0, 0.0), Vec<2>(1.0, 0.0)});
-    else
-        scene.planes.push_back({Vec<D>::Zero(), up});
-
-    dem::SolverOptions options;
-    options.dt = dt;
-    options.stability_guard = ctl.stability_guard;
-    dem::Solver<D, Law> solver(scene, law, options);
-    const auto& position = scene.particles.position[0];
-    const auto& velocity = scene.particles.velocity[0];
-
-    auto write_snapshot = [&](long n) {
-        if (ctl.vtk_every > 0 && n % ctl.vtk_every == 0)
-            dem::write_vtp<D>(
-                (std::filesystem::path(ctl.vtk_dir) / ("restitution_" + std::to_string(n) + ".vtp"))
-                    .string(),
-                scene.particles);
-    };
-
-    RestitutionMeasurement m;
-    bool touched = false;
-    double t_in = 0, v_in = 0, t_out = 0, v_out = 0, overlap_out = 0;
-    double previous_overlap = 0, previous_push = 0, energy_0 = 0, worst_energy = 0;
-    const double energy_ref = 0.5 * s.mass * V * V;
-    const long max_steps = 10 + long(100.0 * s.contact_duration_estimate / dt);
-    for (;;) {
-        if (solver.step_count() > max_steps)
-            throw BeadAtRest("the contact did not end within 100 contact durations: the bead "
-                             "came to rest on the base");
-        const double overlap = r - position.dot(up);   // level n
-        const double v_half_before = velocity.dot(up); // v^{n-1/2}
-        write_snapshot(solver.step_count());
-        solver.step(); // forces and ledger at level n; velocity v^{n+1/2}; position x^{n+1}
-        const long n = solver.step_count() - 1;
-        const double t_n = solver.force_time();
-        const auto& contacts = solver.contacts();
-        const bool in_contact = !contacts.empty();
-        // The force spring + dashpot would give without the clamp: its zero crossing ends a
-        // `no_tension` contact.
-        const double push = in_contact
-                                ? contacts[0].force.spring + contacts[0].force.damping_coefficient *
-                                                                 contacts[0].overlap_rate
-                                : 0.0;
-        if (n == 0) energy_0 = solver.energy().total();
-        // Energy relative to the touch point: kinetic + strain - m g delta. Below zero the
-        // bead cannot get back to zero overlap: gravity holds it on the base.
-        const auto& ledger = solver.energy();
-        if (touched && ledger.kinetic + ledger.strain - s.mass * g * overlap < 0.0)
-            throw BeadAtRest("the bead comes to rest on the base at t = " + format_number(t_n) +
-                             " s (its energy relative to the touch point is used up)");
-        worst_energy = std::max(worst_energy, std::abs(solver.energy().total() - energy_0));
-        const double t_half_before = t_n - 0.5 * dt; // v^{n-1/2} holds on (t_{n-1}, t_n)
-        if (history && (touched || in_contact))
-            history->add_row({t_n, overlap, in_contact ? contacts[0].force.total : 0.0,
-                              0.5 * (v_half_before + velocity.dot(up))});
-        if (!touched) {
-            if (in_contact) {
-                touched = true;
-                const double frac = -previous_overlap / (overlap - previous_overlap);
-                t_in = t_n - dt + frac * dt;
-                v_in = -(v_half_before - g * (t_in - t_half_before));
-            }
-        } else if (!in_contact) { // overlap back to zero between t_{n-1} and t_n
-            const double frac = previous_overlap / (previous_overlap - overlap);
-            t_out = t_n - dt + frac * dt;
-            v_out = v_half_before - g * (t_out - t_half_before);
-            overlap_out = 0.0;
-            break;
-        } else if (s.no_tension && push <= 0.0) { // the force reached zero
-            const double frac = previous_push / (previous_push - push);
-            t_out = t_n - dt + frac * dt;
-            v_out = v_half_before - g * (t_out - t_half_before);
-            overlap_out = previous_overlap + frac * (overlap - previous_overlap);
-            break;
-        }
-        if (in_contact) {
-            m.max_overlap = std::max(m.max_overlap, overlap);
-            m.max_normal_force = std::max(m.max_normal_force, contacts[0].force.total);
-        }
-        previous_overlap = overlap;
-        previous_push = push;
-    }
-    m.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-    m.steps = solver.step_count();
-    m.restitution_coefficient = v_out / v_in;
-    m.contact_duration = t_out - t_in;
-    m.rebound_height_ratio = g > 0 ? (v_out * v_out / (2.0 * g) - overlap_out) / s.fall_height
-                                   : m.restitution_coefficient * m.restitution_coefficient;
-    m.energy_balance_error = worst_energy / energy_ref;
-    return m;
-}
-
-} // namespace
-
-} // namespace demefg::cases
-
-namespace demefg::cases {
-
-RestitutionMeasurement run_restitution_dem(const RestitutionSetup& setup,
-                                           const DemControls& controls, Table* history) {
-    if (history) {
-        history->name = "contact_history";
-        history->columns = {"time [s]", "overlap [m]", "normal_force [N]", "normal_velocity [m/s]"};
-    }
-    return with_normal_law(setup, [&](const auto& law) {
-        using Law = std::decay_t<decltype(law)>;
-        return setup.dimension == 3 ? drop<3, Law>(setup, law, controls, history)
-                                    : drop<2, Law>(setup, law, controls, history);
-    });
 }
 
 RestitutionMeasurement run_restitution_oracle(const RestitutionSetup& s,

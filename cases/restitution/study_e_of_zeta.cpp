@@ -19,12 +19,13 @@ Study restitution_e_of_zeta(const StudyOptions& options) {
                  "for the thesis's drop (r = 5 mm, H = 340 mm, g = 9.81 m/s^2) and material "
                  "sets, and is e independent of contact type, stiffness and density as the "
                  "thesis concludes?";
-    s.oracle = "One-contact ODE m delta'' = m g - F(delta, delta') by CVODE, rtol 1e-12, root "
-               "functions for the end of contact (oracles/contact_ode.hpp). Closed forms with "
-               "g = 0 for reference: Kawaguchi et al. (1992), thesis eq. 4.1 (linear full); "
-               "Schwager & Poeschel (2007) (linear no_tension); Antypov & Elliott (2011) with "
-               "alpha = sqrt(6) zeta (Hertz full) and, by their substitution delta = A x^(4/5), "
-               "the linear no_tension law at zeta_eff = alpha/sqrt(5) (Hertz no_tension).";
+    s.oracle =
+        "One-contact ODE m delta'' = m g - F(delta, delta') by CVODE, rtol 1e-12, root "
+        "functions for the end of contact (oracles/contact/contact_ode.hpp). Closed forms with "
+        "g = 0 for reference: Kawaguchi et al. (1992), thesis eq. 4.1 (linear full); "
+        "Schwager & Poeschel (2007) (linear no_tension); Antypov & Elliott (2011) with "
+        "alpha = sqrt(6) zeta (Hertz full) and, by their substitution delta = A x^(4/5), "
+        "the linear no_tension law at zeta_eff = alpha/sqrt(5) (Hertz no_tension).";
     s.acceptance =
         "At the default dt_fraction 0.01: |e_dem - e_oracle| <= zeta w (1 + e) + "
         "w^2 with w = omega dt (pi f linear, 4.03 f Hertz): the first-order error of "

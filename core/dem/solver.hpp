@@ -47,6 +47,10 @@ struct SolverOptions {
     /// Verlet skin of the pair list as a fraction of the smallest radius (>= 0; 0 rebuilds
     /// the list every step a particle moves).
     double skin_fraction = 0.2;
+    /// How the pair list is built: `automatic` (brute force for tiny scenes, the cell grid
+    /// beyond), or one forced. Either lists the same pairs in the same order, so the choice
+    /// changes the cost only (a unit test runs both, bit for bit).
+    geometry::BroadPhaseMethod broad_phase = geometry::BroadPhaseMethod::automatic;
 };
 
 template <int D, class Law> class Solver {
@@ -65,6 +69,7 @@ template <int D, class Law> class Solver {
         const double r_min = radii.empty() ? 0.0 : *std::min_element(radii.begin(), radii.end());
         geometry::BroadPhaseOptions bp;
         bp.skin = options.skin_fraction * (r_min > 0.0 ? r_min : 0.0);
+        bp.method = options.broad_phase;
         broad_ = geometry::BroadPhase<D>(bp);
         contacts_.reserve(16 + 4 * scene.particles.size());
         previous_.reserve(16 + 4 * scene.particles.size());

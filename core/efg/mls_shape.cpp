@@ -1,5 +1,7 @@
 #include "efg/mls_shape.hpp"
 
+#include "efg/mls_formulations.hpp"
+
 #include "efg/weight.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -104,27 +106,7 @@ void MlsApproximation::evaluate(const Eigen::Vector2d& x, ShapeValues& out) cons
     const Eigen::Vector3d p = basis.at(x), dp_dx = basis.d_dx(), dp_dy = basis.d_dy();
 
     if (options_.formulation == MlsFormulation::moment_matrix) {
-        // phi_I = p^T A^-1 p_I w_I, phi_I,k = (p,k^T A^-1 + p^T (A^-1),k) p_I w_I
-        //       + p^T A^-1 p_I w_I,k with (A^-1),k = -A^-1 A,k A^-1.
-        Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), da_dx = a, da_dy = a;
-        for (std::size_t k = 0; k < n; ++k) {
-            const Eigen::Matrix3d ppt = out.basis[k] * out.basis[k].transpose();
-            a.noalias() += out.weight[k] * ppt;
-            da_dx.noalias() += out.dweight_dx[k] * ppt;
-            da_dy.noalias() += out.dweight_dy[k] * ppt;
-        }
-        const Eigen::Matrix3d a_inv = a.inverse();
-        const Eigen::Matrix3d da_inv_dx = -a_inv * da_dx * a_inv;
-        const Eigen::Matrix3d da_inv_dy = -a_inv * da_dy * a_inv;
-        const Eigen::RowVector3d c = p.transpose() * a_inv;
-        const Eigen::RowVector3d dc_dx = dp_dx.transpose() * a_inv + p.transpose() * da_inv_dx;
-        const Eigen::RowVector3d dc_dy = dp_dy.transpose() * a_inv + p.transpose() * da_inv_dy;
-        for (std::size_t k = 0; k < n; ++k) {
-            const double cp = c.dot(out.basis[k]);
-            out.phi[k] = cp * out.weight[k];
-            out.dphi_dx[k] = dc_dx.dot(out.basis[k]) * out.weight[k] + cp * out.dweight_dx[k];
-            out.dphi_dy[k] = dc_dy.dot(out.basis[k]) * out.weight[k] + cp * out.dweight_dy[k];
-        }
+        detail::moment_matrix_shape_functions(p, dp_dx, dp_dy, out);
         if (options_.coordinates == BasisCoordinates::raw) {
             // Raw A = M A_s M^T with p = M p_scaled; cond = ||A|| ||A^-1|| from the factors,
             // each well defined, so the figure is the exact one, not round-off.
@@ -140,71 +122,7 @@ void MlsApproximation::evaluate(const Eigen::Vector2d& x, ShapeValues& out) cons
         return;
     }
 
-    // Weighted Gram-Schmidt basis (eq. 6.3-6.4): q_j(z) = p_j(z) - sum_{l<j} alpha_jl q_l(z),
-    // alpha_jl = N_jl / gamma_l, N_jl = sum_I w_I p_j(x_I) q_l(x_I), gamma_l = sum_I w_I q_l^2.
-    // The coefficients depend on x through the weights; their x-derivatives follow by the
-    // quotient rule. q_j(x_I) carries only that dependence; q_j(x) also its own p_j,k.
-    out.q.resize(n);
-    out.dq_dx.resize(n);
-    out.dq_dy.resize(n);
-    Eigen::Vector3d gamma, dgamma_dx, dgamma_dy; // sum_I w_I q_j(x_I)^2 and derivatives
-    Eigen::Vector3d qx, dqx_dx, dqx_dy;          // q_j at the evaluation point, total d/dx_k
-    for (int j = 0; j < 3; ++j) {
-        for (std::size_t k = 0; k < n; ++k) {
-            out.q[k](j) = out.basis[k](j);
-            out.dq_dx[k](j) = 0.0;
-            out.dq_dy[k](j) = 0.0;
-        }
-        qx(j) = p(j);
-        dqx_dx(j) = dp_dx(j);
-        dqx_dy(j) = dp_dy(j);
-        for (int l = 0; l < j; ++l) {
-            double nj = 0.0, dnj_dx = 0.0, dnj_dy = 0.0;
-            for (std::size_t k = 0; k < n; ++k) {
-                const double pq = out.basis[k](j) * out.q[k](l);
-                nj += out.weight[k] * pq;
-                dnj_dx +=
-                    out.dweight_dx[k] * pq + out.weight[k] * out.basis[k](j) * out.dq_dx[k](l);
-                dnj_dy +=
-                    out.dweight_dy[k] * pq + out.weight[k] * out.basis[k](j) * out.dq_dy[k](l);
-            }
-            const double alpha = nj / gamma(l);
-            const double dalpha_dx = (dnj_dx - alpha * dgamma_dx(l)) / gamma(l);
-            const double dalpha_dy = (dnj_dy - alpha * dgamma_dy(l)) / gamma(l);
-            for (std::size_t k = 0; k < n; ++k) {
-                out.q[k](j) -= alpha * out.q[k](l);
-                out.dq_dx[k](j) -= dalpha_dx * out.q[k](l) + alpha * out.dq_dx[k](l);
-                out.dq_dy[k](j) -= dalpha_dy * out.q[k](l) + alpha * out.dq_dy[k](l);
-            }
-            dqx_dx(j) -= dalpha_dx * qx(l) + alpha * dqx_dx(l);
-            dqx_dy(j) -= dalpha_dy * qx(l) + alpha * dqx_dy(l);
-            qx(j) -= alpha * qx(l);
-        }
-        gamma(j) = dgamma_dx(j) = dgamma_dy(j) = 0.0;
-        for (std::size_t k = 0; k < n; ++k) {
-            const double q = out.q[k](j);
-            gamma(j) += out.weight[k] * q * q;
-            dgamma_dx(j) += out.dweight_dx[k] * q * q + 2.0 * out.weight[k] * q * out.dq_dx[k](j);
-            dgamma_dy(j) += out.dweight_dy[k] * q * q + 2.0 * out.weight[k] * q * out.dq_dy[k](j);
-        }
-    }
-    // phi_I = w_I sum_j c_j q_j(x_I), c_j = q_j(x)/gamma_j (eq. 6.13); its derivative by the
-    // product and quotient rules (eq. 6.14-6.16 as printed garble the quotient rule, see
-    // the study notes): c_j,k = (q_j(x),k gamma_j - q_j(x) gamma_j,k) / gamma_j^2.
-    const Eigen::Vector3d c = qx.cwiseQuotient(gamma);
-    const Eigen::Vector3d dc_dx =
-        (dqx_dx.cwiseProduct(gamma) - qx.cwiseProduct(dgamma_dx)).cwiseQuotient(gamma.cwiseAbs2());
-    const Eigen::Vector3d dc_dy =
-        (dqx_dy.cwiseProduct(gamma) - qx.cwiseProduct(dgamma_dy)).cwiseQuotient(gamma.cwiseAbs2());
-    for (std::size_t k = 0; k < n; ++k) {
-        const double cq = c.dot(out.q[k]);
-        out.phi[k] = out.weight[k] * cq;
-        out.dphi_dx[k] =
-            out.dweight_dx[k] * cq + out.weight[k] * (dc_dx.dot(out.q[k]) + c.dot(out.dq_dx[k]));
-        out.dphi_dy[k] =
-            out.dweight_dy[k] * cq + out.weight[k] * (dc_dy.dot(out.q[k]) + c.dot(out.dq_dy[k]));
-    }
-    out.condition_number = gamma.maxCoeff() / gamma.minCoeff();
+    out.condition_number = detail::orthogonal_basis_shape_functions(p, dp_dx, dp_dy, out);
 }
 
 } // namespace demefg::efg

@@ -1,5 +1,6 @@
 // Running the demefg program from a test: `demefg ARGS --out <fresh dir>`, with its exit
-// status, its stderr and what it wrote. DEMEFG_BINARY is set by CMake to the program's path.
+// status, its stderr and what it wrote; the bad-input contract as one check. DEMEFG_BINARY is
+// set by CMake to the program's path.
 #pragma once
 
 #include <cstdlib>
@@ -49,6 +50,19 @@ inline std::size_t line_count(const std::string& s) {
     for (char c : s)
         n += c == '\n';
     return n;
+}
+
+/// The contract for bad input (include after <boost/test/unit_test.hpp>): `demefg ARGS`
+/// exits with status 2, prints one line on stderr containing `expected` (the parameter or the
+/// token at fault), and writes nothing.
+inline void expect_refused(const std::string& args, const std::string& expected) {
+    const CliOutcome o = run_demefg(args);
+    BOOST_TEST_CONTEXT("demefg " << args << " -> " << o.stderr_text) {
+        BOOST_TEST(o.status == 2);
+        BOOST_TEST(line_count(o.stderr_text) == 1u);
+        BOOST_TEST(o.stderr_text.find(expected) != std::string::npos);
+        BOOST_TEST(!o.wrote_output);
+    }
 }
 
 } // namespace demefg::verification

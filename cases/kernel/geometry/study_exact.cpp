@@ -2,7 +2,7 @@
 // phase (cell grid or brute force, skin 0) and narrow phase (sphere_sphere, contact when
 // overlap > 0) are compared with an oracle that shares no code with them: candidate boxes
 // from CGAL::box_self_intersection_d, the touching decision from CGAL's exact kernel, overlap
-// and normal from 256-bit MPFR (cases/geometry_exact_oracle.cpp).
+// and normal from 256-bit MPFR (oracles/exact_geometry/exact_contact.cpp).
 //
 // Classification of a pair touching within round-off. The broad phase has no round-off
 // excuse: every pair with an exact d^2 <= (r_i + r_j)^2 (touching exactly included) must be
