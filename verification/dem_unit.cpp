@@ -9,6 +9,7 @@
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "geometry/narrow_phase.hpp"
+#include "oracles/contact/restitution_closed_form.hpp"
 #include "oracles/integrators/central_difference_stability.hpp"
 
 #include <cmath>
@@ -74,7 +75,8 @@ BOOST_AUTO_TEST_CASE(
     mixing_rules_and_pfc_hertz_stiffness,
     *boost::unit_test::description(
         "mixing rules — series stiffness and effective mass treat a rigid partner as infinite; the "
-        "PFC Hertz stiffness equals (4/3) E* sqrt(R*) for two like spheres.")) {
+        "PFC Hertz stiffness equals (4/3) E* sqrt(R*) for two like spheres and the oracle's own "
+        "copy of the formula for unlike balls and a wall.")) {
     BOOST_TEST(series_stiffness(2e5, 2e5) == 1e5);
     BOOST_TEST(series_stiffness(3e5, rigid) == 3e5);
     BOOST_TEST(effective_mass(2.0, 2.0) == 1.0);
@@ -84,6 +86,15 @@ BOOST_AUTO_TEST_CASE(
     const double e_star = E / (2 * (1 - nu * nu)), r_star = R / 2;
     BOOST_TEST(within(hertz_stiffness_pfc(G, nu, hertz_radius_pfc(R, R)),
                       4.0 / 3.0 * e_star * std::sqrt(r_star), 1e-14));
+    // The formula is written twice on purpose, once on each side of the oracle wall: the two
+    // agree to round-off for unlike balls and against a wall.
+    for (const auto& [g, v, r1, r2] :
+         {std::tuple{3e7, 0.5, 0.005, 0.005}, std::tuple{3e10, 0.3, 0.002, 0.007},
+          std::tuple{1e11, -0.5, 0.3, rigid}}) {
+        const double r_pfc = hertz_radius_pfc(r1, r2);
+        BOOST_TEST(within(hertz_stiffness_pfc(g, v, r_pfc),
+                          oracle::pfc_hertz_stiffness(g, v, r_pfc), 1e-15));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(

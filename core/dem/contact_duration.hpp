@@ -1,6 +1,8 @@
 // Estimates of the duration of one elastic contact, from which a run chooses its time step
 // (dt = dt_fraction * duration). They are estimates for the kernel, written independently
-// of the oracles, which compute the exact durations.
+// of the oracles, which compute the exact durations: the Hertz peak overlap and duration are
+// written twice on purpose (oracles/contact/restitution_closed_form.hpp, hertz_impact, by
+// quadrature), since the oracles include nothing from core/.
 #pragma once
 
 #include <cmath>

@@ -37,6 +37,8 @@ inline double hertz_radius_pfc(double r1, double r2) {
 
 /// PFC Hertz stiffness k_H = 2 G sqrt(2 R~) / (3 (1 - nu)) [N/m^1.5] (Itasca PFC manual;
 /// equal to (4/3) E* sqrt(R*) for two like spheres). shear_modulus G [Pa], nu in (-1, 0.5].
+/// Written twice on purpose: oracles/contact/restitution_closed_form.hpp has its own
+/// pfc_hertz_stiffness for the oracle side of the wall; a unit test (dem_unit) compares them.
 inline double hertz_stiffness_pfc(double shear_modulus, double poisson_ratio, double radius_pfc) {
     return 2.0 * shear_modulus * std::sqrt(2.0 * radius_pfc) / (3.0 * (1.0 - poisson_ratio));
 }

@@ -17,6 +17,8 @@
 namespace demefg::dem {
 
 /// dt_crit [s] for stiffness k [N/m] > 0, damping coefficient c [N s/m] >= 0, mass m [kg] > 0.
+/// Written twice on purpose: the oracle derives the same limit from the Jury conditions
+/// (oracles/integrators/central_difference_stability.hpp); dem_unit tests they agree.
 inline double critical_time_step(double stiffness, double damping_coefficient, double mass) {
     const double c = damping_coefficient;
     return (std::sqrt(c * c + 4.0 * stiffness * mass) - c) / stiffness;

@@ -42,6 +42,8 @@ HertzImpact hertz_impact(double effective_modulus, double effective_radius, doub
 
 /// PFC Hertz stiffness k_H = 2 G sqrt(2 R~) / (3 (1 - nu)) [N/m^1.5], R~ the PFC radius
 /// (2 R1 R2/(R1+R2) for two balls, the ball radius against a wall). nu in (-1, 0.5].
+/// Written twice on purpose: the kernel has its own (core/dem/contact_parameters.hpp,
+/// hertz_stiffness_pfc), and the oracles include nothing from core/.
 double pfc_hertz_stiffness(double shear_modulus, double poisson_ratio, double pfc_radius);
 
 /// Tsuji dashpot F_d = alpha sqrt(m k_H) delta^(1/4) delta_dot on a Hertz spring, contact

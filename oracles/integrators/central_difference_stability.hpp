@@ -11,6 +11,8 @@ enum class DampingVelocity {
 
 /// The largest stable step [s] for natural frequency omega [rad/s] > 0 and zeta >= 0,
 /// derived from the Jury conditions on the characteristic polynomial of the recurrence.
+/// Written twice on purpose: the kernel's guard has its own closed form
+/// (core/dem/stability.hpp, critical_time_step); dem_unit tests they agree.
 double central_difference_critical_step(double natural_frequency, double damping_ratio,
                                         DampingVelocity velocity);
 

@@ -1,0 +1,132 @@
+// The case/study framework's own guarantees that need no oracle: files and folders appear
+// whole or not at all, typed settings reach the case exactly, the study registry is
+// consistent.
+#define BOOST_TEST_MODULE framework_unit
+#include <boost/test/unit_test.hpp>
+
+#include "verification/support/checks.hpp"
+
+#include "cases/framework/atomic_files.hpp"
+#include "cases/framework/settings.hpp"
+#include "cases/framework/study_registry.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace demefg::cases;
+
+namespace {
+
+std::string read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A fresh, empty scratch folder for one test.
+fs::path scratch(const std::string& name) {
+    const fs::path p =
+        fs::temp_directory_path() / ("demefg_framework_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+// The previous report: a markdown file and a data file.
+void write_old_report(const fs::path& dir) {
+    fs::create_directories(dir / "data");
+    write_file_atomically((dir / "verification.md").string(), "old report\n");
+    write_file_atomically((dir / "data" / "a.csv").string(), "old data\n");
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(
+    a_staged_folder_replaces_the_old_one_whole_or_not_at_all,
+    *boost::unit_test::description(
+        "a process killed while writing a staged folder (the report) leaves the previous folder "
+        "whole; the next run removes the stale staging folder; commit swaps the new folder in "
+        "and removes every old file.")) {
+    const fs::path base = scratch("staged"), report = base / "report";
+    write_old_report(report);
+    // A run that dies half-way: a child process writes part of a new report and exits
+    // without committing or unwinding (as under SIGKILL).
+    const pid_t child = ::fork();
+    BOOST_REQUIRE(child >= 0);
+    if (child == 0) {
+        StagedDirectory out(report.string());
+        fs::create_directories(fs::path(out.path()) / "data");
+        write_file_atomically((fs::path(out.path()) / "data" / "b.csv").string(), "new data\n");
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    BOOST_TEST(read(report / "verification.md") == "old report\n");
+    BOOST_TEST(read(report / "data" / "a.csv") == "old data\n");
+    BOOST_TEST(!fs::exists(report / "data" / "b.csv"));
+    BOOST_TEST(fs::exists(base / "report.incomplete")); // what the dead run left
+    {
+        StagedDirectory out(report.string()); // the next run
+        BOOST_TEST(fs::is_empty(out.path())); // the stale staging folder is gone
+        write_file_atomically((fs::path(out.path()) / "verification.md").string(), "new\n");
+        BOOST_TEST(read(report / "verification.md") == "old report\n"); // not yet
+        out.commit();
+    }
+    BOOST_TEST(read(report / "verification.md") == "new\n");
+    BOOST_TEST(!fs::exists(report / "data")); // no stale file of the old report survives
+    BOOST_TEST(!fs::exists(base / "report.incomplete"));
+    {
+        StagedDirectory abandoned(report.string()); // destroyed without commit
+        write_file_atomically((fs::path(abandoned.path()) / "verification.md").string(), "x\n");
+    }
+    BOOST_TEST(read(report / "verification.md") == "new\n");
+    BOOST_TEST(!fs::exists(base / "report.incomplete"));
+    fs::remove_all(base);
+}
+
+BOOST_AUTO_TEST_CASE(
+    typed_settings_reach_the_parameters_exactly_and_are_validated,
+    *boost::unit_test::description(
+        "a number set by a study reaches the parameters bit for bit (no text round trip), a "
+        "choice is set as text, and a value outside its declared range is refused naming "
+        "the parameter and the range, as from the command line.")) {
+    const Parameters base("test", {number("damping_ratio", "-", 0.0, closed(0.0, 1.0), ""),
+                                   choice("model", {"linear", "hertz"}, "linear", "")});
+    const double zeta = 0.123456789012345678; // not representable in a short text
+    const Parameters p = with(base, {{"damping_ratio", zeta}, {"model", "hertz"}});
+    BOOST_TEST(p.number("damping_ratio") == zeta);
+    BOOST_TEST(p.choice("model") == "hertz");
+    demefg::verification::rejects<UsageError>(
+        [&] {
+            with(base, {{"damping_ratio", 1.5}});
+        },
+        {"damping_ratio", "1.5", "[0, 1]"});
+    demefg::verification::rejects<UsageError>(
+        [&] {
+            with(base, {{"model", 2.0}});
+        },
+        {"model", "choice"});
+}
+
+BOOST_AUTO_TEST_CASE(
+    every_study_is_registered_once_with_a_summary,
+    *boost::unit_test::description(
+        "the study ids of cases/registry.cmake are unique, each has a summary, and find_study "
+        "returns each by its id; an unknown id is refused naming the known ones.")) {
+    std::set<std::string> ids;
+    for (const StudyInfo& s : all_studies()) {
+        BOOST_TEST(ids.insert(s.id).second, "registered twice: " << s.id);
+        BOOST_TEST(std::string(s.summary).size() > 10u, s.id << " has no summary");
+        BOOST_TEST(&find_study(s.id) == &s);
+    }
+    BOOST_TEST(ids.size() == all_studies().size());
+    demefg::verification::rejects<UsageError>([] { find_study("no.such.study"); },
+                                              {"no.such.study", all_studies().front().id});
+}
