@@ -6,10 +6,13 @@
 # The registry (registry.cmake) -> generated/registry.cpp (declarations and the tables that
 # all_cases() and all_studies() return) and the global properties from which verification/
 # generates one test per study.
-function(demefg_case name)
+function(demefg_case name summary)
   string(REPLACE "-" "_" function "${name}_case_info")
+  string(REPLACE "\\" "\\\\" summary "${summary}")
+  string(REPLACE "\"" "\\\"" summary "${summary}")
   set_property(GLOBAL APPEND_STRING PROPERTY DEMEFG_CASE_DECLARATIONS "CaseInfo ${function}();\n")
-  set_property(GLOBAL APPEND_STRING PROPERTY DEMEFG_CASE_ENTRIES "${function}(), ")
+  set_property(GLOBAL APPEND_STRING PROPERTY DEMEFG_CASE_ENTRIES
+               "        registered(\"${name}\", \"${summary}\", ${function}()),\n")
 endfunction()
 function(demefg_study id summary)
   cmake_parse_arguments(S "QUICK" "TIMEOUT" "LABELS" ${ARGN})
@@ -45,8 +48,17 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/generated/registry.cpp CONTENT
 namespace demefg::cases {
 
 @_case_declarations@
+namespace {
+CaseInfo registered(const char* name, const char* summary, CaseInfo info) {
+    info.name = name;
+    info.summary = summary;
+    return info;
+}
+} // namespace
+
 const std::vector<CaseInfo>& all_cases() {
-    static const std::vector<CaseInfo> cases = {@_case_entries@};
+    static const std::vector<CaseInfo> cases = {
+@_case_entries@    };
     return cases;
 }
 

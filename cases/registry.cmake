@@ -2,16 +2,20 @@
 # `demefg list`, `demefg run/oracle` and `demefg report` (in this order) read, and one test
 # `study.<id>` per study (verification/study_test.cpp); nothing else registers either.
 #
-# demefg_case(NAME): the case's CaseInfo comes from demefg::cases::<name with - as _>_case_info()
-#   (cantilever-efg -> cantilever_efg_case_info()), written in the case's folder.
+# demefg_case(NAME SUMMARY): the case's parameters, kernel run and oracle come from
+#   demefg::cases::<name with - as _>_case_info() (cantilever-efg -> cantilever_efg_case_info()),
+#   written in the case's folder; the name and summary are stamped from here.
 # demefg_study(ID SUMMARY LABELS label... [TIMEOUT seconds] [QUICK]): the study is the
 #   function demefg::cases::<id with dots as underscores>(const StudyOptions&)
 #   (restitution.e_of_zeta -> restitution_e_of_zeta), written in the experiment's folder;
 #   LABELS and TIMEOUT are its test's; QUICK: the test runs the short sweep (`report --quick`).
 
-demefg_case(restitution)
-demefg_case(asperity)
-demefg_case(cantilever-efg)
+demefg_case(restitution
+  "bead dropped on a rigid base: restitution vs damping ratio (thesis §4.2.2, Fig. 4-5)")
+demefg_case(asperity
+  "disc travelling on an asperity surface: DEM against the event-driven hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)")
+demefg_case(cantilever-efg
+  "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark free vibration (thesis §6.2-6.3)")
 
 # Restitution (thesis §4.2.2, Fig. 4-5): cases/restitution/
 demefg_study(restitution.e_of_zeta

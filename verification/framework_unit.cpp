@@ -7,6 +7,7 @@
 #include "verification/support/checks.hpp"
 
 #include "cases/framework/atomic_files.hpp"
+#include "cases/framework/case_registry.hpp"
 #include "cases/framework/settings.hpp"
 #include "cases/framework/study_registry.hpp"
 
@@ -129,4 +130,22 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(ids.size() == all_studies().size());
     demefg::verification::rejects<UsageError>([] { find_study("no.such.study"); },
                                               {"no.such.study", all_studies().front().id});
+}
+
+BOOST_AUTO_TEST_CASE(
+    every_case_is_registered_once_under_the_name_its_parameters_use,
+    *boost::unit_test::description(
+        "case names in cases/registry.cmake are unique, each case has a summary, a kernel run "
+        "and an oracle, and its parameter set carries the registered name (used in its "
+        "messages); find_case refuses an unknown name listing the known ones.")) {
+    std::set<std::string> names;
+    for (const CaseInfo& c : all_cases()) {
+        BOOST_TEST(names.insert(c.name).second, "registered twice: " << c.name);
+        BOOST_TEST(c.summary.size() > 10u);
+        BOOST_TEST((c.parameters && c.run && c.oracle));
+        BOOST_TEST(c.parameters().case_name() == c.name);
+        BOOST_TEST(&find_case(c.name) == &c);
+    }
+    demefg::verification::rejects<UsageError>([] { find_case("no-such-case"); },
+                                              {"no-such-case", all_cases().front().name});
 }

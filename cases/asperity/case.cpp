@@ -412,9 +412,6 @@ CaseResult to_case_result(const std::string& engine, const AsperityMeasurement& 
 
 CaseInfo asperity_case_info() {
     CaseInfo info;
-    info.name = "asperity";
-    info.summary = "disc travelling on an asperity surface: DEM against the event-driven "
-                   "hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)";
     info.parameters = asperity_parameters;
     info.run = [](const Parameters& p, const RunOptions& o) {
         const AsperitySetup s = asperity_setup(p);

@@ -466,9 +466,6 @@ CaseResult run_oracle(const CantileverSetup& s) {
 
 CaseInfo cantilever_efg_case_info() {
     CaseInfo info;
-    info.name = "cantilever-efg";
-    info.summary = "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark "
-                   "free vibration (thesis §6.2-6.3)";
     info.parameters = cantilever_efg_parameters;
     info.run = [](const Parameters& p, const RunOptions&) {
         return run_kernel(cantilever_setup(p));

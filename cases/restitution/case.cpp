@@ -267,9 +267,6 @@ CaseResult to_case_result(const std::string& engine, const RestitutionMeasuremen
 
 CaseInfo restitution_case_info() {
     CaseInfo info;
-    info.name = "restitution";
-    info.summary = "bead dropped on a rigid base: restitution vs damping ratio (thesis §4.2.2, "
-                   "Fig. 4-5)";
     info.parameters = restitution_parameters;
     info.run = [](const Parameters& p, const RunOptions& o) {
         const RestitutionSetup s = restitution_setup(p);
