@@ -40,6 +40,22 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_CASE(
+    lenient_number_forms_are_refused,
+    *boost::unit_test::description(
+        "hexadecimal, leading or trailing white space, a decimal comma, an overflow and an "
+        "underflow are refused naming the parameter (one grammar for every number); --vtk takes "
+        "decimal digits only.")) {
+    expect_refused("run cantilever-efg --set nodes_x=0x10", "nodes_x");
+    expect_refused("run restitution --set 'radius= 0.005'", "not a decimal number");
+    expect_refused("run restitution --set 'radius=0.005 '", "not a decimal number");
+    expect_refused("run restitution --set radius=0,005", "radius");
+    expect_refused("run restitution --set density=1e400", "overflows");
+    expect_refused("run restitution --set radius=1e-400", "underflows");
+    expect_refused("run restitution --vtk ' 3'", "--vtk");
+    expect_refused("run restitution --vtk 0x3", "--vtk");
+}
+
+BOOST_AUTO_TEST_CASE(
     non_positive_radius_and_density_are_refused,
     *boost::unit_test::description("radius <= 0 and density <= 0 are outside (0, inf).")) {
     expect_refused("run restitution --set radius=0", "(0, inf)");

@@ -8,6 +8,7 @@
 
 #include "cases/framework/atomic_files.hpp"
 #include "cases/framework/case_registry.hpp"
+#include "cases/framework/number_text.hpp"
 #include "cases/framework/settings.hpp"
 #include "cases/framework/study_registry.hpp"
 
@@ -148,4 +149,51 @@ BOOST_AUTO_TEST_CASE(
     }
     demefg::verification::rejects<UsageError>([] { find_case("no-such-case"); },
                                               {"no-such-case", all_cases().front().name});
+}
+
+BOOST_AUTO_TEST_CASE(
+    numbers_follow_one_decimal_grammar_whole_text_only,
+    *boost::unit_test::description(
+        "a typed number is decimal floating point, the whole text: signs, fractions and "
+        "exponents are read exactly as strtod reads them; white space, hexadecimal, inf, nan, "
+        "a decimal comma, an overflow and an underflow are refused with the reason.")) {
+    for (const auto& [text, value] : {std::pair{"1", 1.0},
+                                      {"-2.5", -2.5},
+                                      {"+3", 3.0},
+                                      {".5", 0.5},
+                                      {"5.", 5.0},
+                                      {"1e-3", 1e-3},
+                                      {"1E+07", 1e7},
+                                      {"0", 0.0},
+                                      {"0e-400", 0.0},
+                                      {"2.2250738585072014e-308", 2.2250738585072014e-308},
+                                      {"1.7976931348623157e308", 1.7976931348623157e308}}) {
+        const ParsedNumber p = parse_decimal(text);
+        BOOST_TEST(p.ok, text << ": " << p.problem);
+        BOOST_TEST(p.value == value, text);
+    }
+    for (const auto& [text, reason] : {std::pair{"", "not a decimal"},
+                                       {" 1", "not a decimal"},
+                                       {"1 ", "not a decimal"},
+                                       {"\t2", "not a decimal"},
+                                       {"0x10", "not a decimal"},
+                                       {"inf", "not a decimal"},
+                                       {"-inf", "not a decimal"},
+                                       {"nan", "not a decimal"},
+                                       {"1,5", "not a decimal"},
+                                       {"1e", "not a decimal"},
+                                       {"--1", "not a decimal"},
+                                       {"1.2.3", "not a decimal"},
+                                       {"text", "not a decimal"},
+                                       {"1e400", "overflows"},
+                                       {"-1e400", "overflows"},
+                                       {"1e-400", "underflows"},
+                                       {"1e-310", "underflows"}}) {
+        const ParsedNumber p = parse_decimal(text);
+        BOOST_TEST(!p.ok, "'" << text << "' was accepted as " << p.value);
+        BOOST_TEST(p.problem.find(reason) != std::string::npos, "'" << text << "': " << p.problem);
+    }
+    BOOST_TEST(parse_positive_integer("10", 1e9).value == 10.0);
+    for (const char* text : {"0", "-3", "+3", "1.5", "1e3", "0x10", " 4", "4 ", "1e10"})
+        BOOST_TEST(!parse_positive_integer(text, 1e9).ok, text);
 }

@@ -8,6 +8,7 @@
 // nothing written.
 #include "cases/cli/bench_runner.hpp"
 #include "cases/framework/case_registry.hpp"
+#include "cases/framework/number_text.hpp"
 #include "cases/framework/result_writer.hpp"
 #include "cases/framework/study_registry.hpp"
 
@@ -57,11 +58,9 @@ int run_case(const std::vector<std::string>& args, bool oracle) {
             out = value_after(args, i);
         else if (args[i] == "--vtk" && !oracle) {
             const std::string v = value_after(args, i);
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (v.empty() || *end != '\0' || n <= 0)
-                throw UsageError("option --vtk = '" + v + "' is not a positive integer");
-            options.vtk_every = n;
+            const ParsedNumber n = parse_positive_integer(v, 1e9);
+            if (!n.ok) throw UsageError("option --vtk = '" + v + "' " + n.problem);
+            options.vtk_every = long(n.value);
         } else
             throw UsageError("unknown option '" + args[i] + "'");
     }

@@ -1,5 +1,7 @@
 #include "cases/framework/parameters.hpp"
 
+#include "cases/framework/number_text.hpp"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -105,15 +107,13 @@ void Parameters::set(const std::string& name, const std::string& value) {
             allowed += (allowed.empty() ? "" : "|") + c;
         throw UsageError("parameter " + name + " = '" + value + "' is not one of " + allowed);
     }
-    // A number: the whole text must parse (strtod accepts 1e-3, 2.5, inf is refused below).
-    const char* begin = value.c_str();
-    char* end = nullptr;
-    errno = 0;
-    const double x = std::strtod(begin, &end);
-    if (value.empty() || end != begin + value.size() || errno == ERANGE || !std::isfinite(x))
-        throw UsageError("parameter " + name + " = '" + value +
-                         "' is not a finite number (allowed range " + s.range.describe() +
+    // A number: the one decimal grammar, the whole text (cases/framework/number_text.hpp).
+    const ParsedNumber parsed = parse_decimal(value);
+    if (!parsed.ok)
+        throw UsageError("parameter " + name + " = '" + value + "' " + parsed.problem +
+                         " (allowed range " + s.range.describe() +
                          (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit) + ")");
+    const double x = parsed.value;
     store_number(s, x, value);
 }
 
