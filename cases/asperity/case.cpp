@@ -412,6 +412,7 @@ CaseResult to_case_result(const std::string& engine, const AsperityMeasurement& 
 
 CaseInfo asperity_case_info() {
     CaseInfo info;
+    info.writes_snapshots = true;
     info.parameters = asperity_parameters;
     info.run = [](const Parameters& p, const RunOptions& o) {
         const AsperitySetup s = asperity_setup(p);

@@ -10,6 +10,7 @@
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/number_text.hpp"
 #include "cases/framework/result_writer.hpp"
+#include "cases/framework/run_guard.hpp"
 #include "cases/framework/study_registry.hpp"
 
 #include "reports/report.hpp"
@@ -64,11 +65,19 @@ int run_case(const std::vector<std::string>& args, bool oracle) {
         } else
             throw UsageError("unknown option '" + args[i] + "'");
     }
-    options.out_dir = out;
+    if (options.vtk_every > 0 && !info.writes_snapshots)
+        throw UsageError("option --vtk: case " + info.name +
+                         " has no particles to write snapshots of");
+    // Checked and opened before any work: a bad --out is refused with nothing computed.
+    StagedDirectory folder = open_output_folder(out);
+    options.out_dir = folder.path();
     // Echo what is run, so every log says it.
     std::cout << "demefg " << (oracle ? "oracle " : "run ") << info.name << " -> " << out << "\n";
-    const CaseResult result = oracle ? info.oracle(params) : info.run(params, options);
-    write_result(out, info.name, params, result);
+    const CaseResult result = guarded_run(info.name, oracle ? "oracle" : "kernel run", params, [&] {
+        return oracle ? info.oracle(params) : info.run(params, options);
+    });
+    write_result(folder.path(), info.name, params, result);
+    folder.commit();
     std::cout << summary_text(info.name, params, result);
     return 0;
 }
@@ -108,6 +117,9 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::cerr << "demefg: " << e.what() << "\n";
         return 2;
+    } catch (const RunFailure& e) {
+        std::cerr << "demefg: " << e.what() << "\n";
+        return 3;
     } catch (const std::exception& e) {
         std::cerr << "demefg: error: " << e.what() << "\n";
         return 1;

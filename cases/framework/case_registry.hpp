@@ -39,6 +39,7 @@ struct CaseInfo {
     std::function<Parameters()> parameters;
     std::function<CaseResult(const Parameters&, const RunOptions&)> run;
     std::function<CaseResult(const Parameters&)> oracle;
+    bool writes_snapshots = false; ///< has particles: `--vtk N` applies
 };
 
 /// Every case, in the order of cases/registry.cmake (generated from it).

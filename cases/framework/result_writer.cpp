@@ -36,12 +36,8 @@ void write_result(const std::string& dir, const std::string& case_name, const Pa
     }
     j["parameters"] = p;
     nlohmann::ordered_json o = nlohmann::ordered_json::object();
-    for (const auto& [name, value] : result.outputs) {
-        if (value)
-            o[name] = *value;
-        else
-            o[name] = nullptr;
-    }
+    for (const auto& [name, value] : result.outputs)
+        if (value) o[name] = *value; // an output that does not apply is absent, never null
     j["outputs"] = o;
     nlohmann::ordered_json series = nlohmann::ordered_json::object();
     for (const auto& t : result.series)
@@ -65,9 +61,10 @@ std::string summary_text(const std::string& case_name, const Parameters& params,
     }
     out << "\n  outputs:\n";
     for (const auto& [name, value] : result.outputs) {
+        if (!value) continue; // does not apply to this run
         char buf[64];
-        if (value) std::snprintf(buf, sizeof buf, "%.10g", *value);
-        out << "    " << name << " = " << (value ? std::string(buf) : std::string("n/a")) << "\n";
+        std::snprintf(buf, sizeof buf, "%.10g", *value);
+        out << "    " << name << " = " << buf << "\n";
     }
     for (const auto& n : result.notes)
         out << "  note: " << n << "\n";

@@ -267,11 +267,10 @@ CaseResult to_case_result(const std::string& engine, const RestitutionMeasuremen
 
 CaseInfo restitution_case_info() {
     CaseInfo info;
+    info.writes_snapshots = true;
     info.parameters = restitution_parameters;
     info.run = [](const Parameters& p, const RunOptions& o) {
         const RestitutionSetup s = restitution_setup(p);
-        // Validated: only now may the run create its directory (for the snapshots).
-        if (o.vtk_every > 0) std::filesystem::create_directories(o.out_dir);
         DemControls controls;
         controls.record_history = true;
         controls.vtk_every = o.vtk_every;

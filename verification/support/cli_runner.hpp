@@ -19,18 +19,18 @@ struct CliOutcome {
     bool wrote_output = false; ///< the --out directory exists
     bool wrote_result = false; ///< DIR/result.json exists
     bool wrote_series = false; ///< DIR/<series_file> exists (when one is named)
+    bool left_staging = false; ///< DIR.incomplete was left behind
 };
 
-inline CliOutcome run_demefg(const std::string& args, const std::string& series_file = "") {
+/// `demefg ARGS` as given (the caller names any --out), with status and stderr.
+inline CliOutcome run_demefg_as_given(const std::string& args) {
     namespace fs = std::filesystem;
     static int counter = 0;
-    const fs::path base = fs::temp_directory_path() / ("demefg_cli_" + std::to_string(::getpid()) +
-                                                       "_" + std::to_string(counter++));
-    fs::remove_all(base);
-    fs::create_directories(base);
-    const fs::path out = base / "out", err = base / "stderr.txt";
-    const std::string cmd = std::string(DEMEFG_BINARY) + " " + args + " --out " + out.string() +
-                            " >/dev/null 2>" + err.string();
+    const fs::path err =
+        fs::temp_directory_path() /
+        ("demefg_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    const std::string cmd =
+        std::string(DEMEFG_BINARY) + " " + args + " >/dev/null 2>" + err.string();
     const int raw = std::system(cmd.c_str());
     std::ifstream in(err);
     std::stringstream text;
@@ -38,9 +38,24 @@ inline CliOutcome run_demefg(const std::string& args, const std::string& series_
     CliOutcome o;
     o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     o.stderr_text = text.str();
+    fs::remove(err);
+    return o;
+}
+
+/// `demefg ARGS --out <fresh folder>`: status, stderr, and what it wrote there.
+inline CliOutcome run_demefg(const std::string& args, const std::string& series_file = "") {
+    namespace fs = std::filesystem;
+    static int counter = 0;
+    const fs::path base = fs::temp_directory_path() / ("demefg_cli_" + std::to_string(::getpid()) +
+                                                       "_" + std::to_string(counter++));
+    fs::remove_all(base);
+    fs::create_directories(base);
+    const fs::path out = base / "out";
+    CliOutcome o = run_demefg_as_given(args + " --out " + out.string());
     o.wrote_output = fs::exists(out);
     o.wrote_result = fs::exists(out / "result.json");
     o.wrote_series = !series_file.empty() && fs::exists(out / series_file);
+    o.left_staging = fs::exists(base / "out.incomplete");
     fs::remove_all(base);
     return o;
 }
@@ -62,6 +77,7 @@ inline void expect_refused(const std::string& args, const std::string& expected)
         BOOST_TEST(line_count(o.stderr_text) == 1u);
         BOOST_TEST(o.stderr_text.find(expected) != std::string::npos);
         BOOST_TEST(!o.wrote_output);
+        BOOST_TEST(!o.left_staging);
     }
 }
 

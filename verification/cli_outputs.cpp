@@ -1,0 +1,124 @@
+// What the demefg program writes, and what it refuses to write: the exit status of each
+// ending, --out checked before any work, output folders replaced whole, no non-finite number
+// and no null output in result.json.
+#define BOOST_TEST_MODULE cli_outputs
+#include <boost/test/unit_test.hpp>
+
+#include "verification/support/cli_runner.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using demefg::verification::CliOutcome;
+using demefg::verification::expect_refused;
+using demefg::verification::line_count;
+using demefg::verification::run_demefg;
+using demefg::verification::run_demefg_as_given;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path p =
+        fs::temp_directory_path() / ("demefg_outputs_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(
+    a_non_finite_output_is_a_failed_run_not_a_result,
+    *boost::unit_test::description(
+        "a run whose output comes out non-finite (cantilever-efg with length 1e-300) ends with "
+        "exit status 3 and one line naming the output and the parameters set, and writes "
+        "nothing.")) {
+    const CliOutcome o = run_demefg("run cantilever-efg --set length=1e-300");
+    BOOST_TEST_CONTEXT(o.stderr_text) {
+        BOOST_TEST(o.status == 3);
+        BOOST_TEST(line_count(o.stderr_text) == 1u);
+        BOOST_TEST(o.stderr_text.find("length=1e-300") != std::string::npos);
+        BOOST_TEST(o.stderr_text.find("not a finite number") != std::string::npos);
+        BOOST_TEST(!o.wrote_output);
+        BOOST_TEST(!o.left_staging);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    result_json_holds_only_finite_numbers_and_omits_what_does_not_apply,
+    *boost::unit_test::description(
+        "every output in result.json is a finite number; an output that does not apply (the "
+        "energy balance of an oracle run) is absent, not null.")) {
+    const fs::path base = scratch("json");
+    for (const char* command : {"run", "oracle"}) {
+        const fs::path out = base / command;
+        const CliOutcome o =
+            run_demefg_as_given(std::string(command) + " restitution --out " + out.string());
+        BOOST_REQUIRE(o.status == 0);
+        const nlohmann::json j = read_json(out / "result.json");
+        for (const auto& [name, value] : j["outputs"].items()) {
+            BOOST_TEST(value.is_number(), name);
+            BOOST_TEST(std::isfinite(value.get<double>()), name);
+        }
+        BOOST_TEST(j["outputs"].contains("energy_balance_error") ==
+                   (std::string(command) == "run"));
+    }
+    fs::remove_all(base);
+}
+
+BOOST_AUTO_TEST_CASE(
+    out_is_checked_before_any_work,
+    *boost::unit_test::description(
+        "--out naming a file, a folder of someone else's files (no result.json), or a place "
+        "where no folder can be made is refused with exit status 2 before the run, and "
+        "nothing is written; --vtk on a case without particles is refused.")) {
+    const fs::path base = scratch("out");
+    std::ofstream(base / "a_file") << "x";
+    fs::create_directories(base / "papers");
+    std::ofstream(base / "papers" / "thesis.tex") << "x";
+    for (const auto& [out, fragment] :
+         {std::pair{base / "a_file", "is a file"},
+          {base / "papers", "no result.json"},
+          {fs::path("/proc/demefg_cannot_be_here"), "cannot create"}}) {
+        const CliOutcome o = run_demefg_as_given("run restitution --out " + out.string());
+        BOOST_TEST_CONTEXT(out << ": " << o.stderr_text) {
+            BOOST_TEST(o.status == 2);
+            BOOST_TEST(line_count(o.stderr_text) == 1u);
+            BOOST_TEST(o.stderr_text.find(fragment) != std::string::npos);
+        }
+    }
+    BOOST_TEST(fs::exists(base / "papers" / "thesis.tex"));
+    BOOST_TEST(!fs::exists(base / "papers" / "result.json"));
+    BOOST_TEST(!fs::exists(base / "papers.incomplete"));
+    expect_refused("run cantilever-efg --vtk 5", "--vtk");
+    fs::remove_all(base);
+}
+
+BOOST_AUTO_TEST_CASE(
+    an_output_folder_is_replaced_whole_with_its_snapshots,
+    *boost::unit_test::description(
+        "a run into an earlier output folder replaces it whole (no stale series of another "
+        "case is left beside the new result.json), and --vtk writes its snapshots into a new "
+        "folder it creates.")) {
+    const fs::path base = scratch("replace"), out = base / "new" / "deeper";
+    BOOST_REQUIRE(run_demefg_as_given("run restitution --out " + out.string()).status == 0);
+    BOOST_TEST(fs::exists(out / "contact_history.csv"));
+    BOOST_REQUIRE(run_demefg_as_given("run asperity --vtk 20000 --out " + out.string()).status ==
+                  0);
+    BOOST_TEST(!fs::exists(out / "contact_history.csv")); // the restitution run's series
+    BOOST_TEST(fs::exists(out / "velocity_vs_distance.csv"));
+    BOOST_TEST(fs::exists(out / "asperity_0.vtp"));
+    BOOST_TEST(read_json(out / "result.json")["case"] == "asperity");
+    BOOST_TEST(!fs::exists(base / "new" / "deeper.incomplete"));
+    fs::remove_all(base);
+}
