@@ -110,3 +110,27 @@ BOOST_AUTO_TEST_CASE(
     expect_refused("run restitution --set dimension=2 --set model=hertz --set damping_ratio=0",
                    "shear_modulus");
 }
+
+BOOST_AUTO_TEST_CASE(
+    parameters_that_do_not_apply_are_refused,
+    *boost::unit_test::description(
+        "a parameter that the chosen model would ignore is refused naming it and the model it "
+        "belongs to: model=hertz with normal_stiffness or effective_modulus, linear with "
+        "shear_modulus, dimension=3 with thickness, a viscous dashpot with stiffness_damping, "
+        "drop_height with impact_velocity; for cantilever-efg dt or newmark_beta with "
+        "analysis=static, nitsche_factor with penalty enforcement.")) {
+    expect_refused("run restitution --set model=hertz --set normal_stiffness=1e5",
+                   "normal_stiffness applies only with model=linear");
+    expect_refused("run restitution --set model=hertz --set effective_modulus=1e7", "model=linear");
+    expect_refused("oracle restitution --set shear_modulus=3e7", "model=hertz");
+    expect_refused("run restitution --set thickness=0.01", "dimension=2");
+    expect_refused("run restitution --set stiffness_damping=1e-4",
+                   "dashpot=stiffness_proportional");
+    expect_refused("run restitution --set impact_velocity=1 --set drop_height=0.3", "drop_height");
+    expect_refused("run restitution --set normal_stiffness=1e5 --set effective_modulus=1e7",
+                   "effective_modulus");
+    expect_refused("run cantilever-efg --set dt=1e-4", "analysis=dynamic");
+    expect_refused("run cantilever-efg --set analysis=modal --set newmark_beta=0.3",
+                   "newmark_beta");
+    expect_refused("run cantilever-efg --set nitsche_factor=50", "enforcement=nitsche");
+}

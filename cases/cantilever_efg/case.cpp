@@ -100,7 +100,8 @@ Parameters cantilever_efg_parameters() {
             number("youngs_modulus", "Pa", d.youngs_modulus, positive(), "Young's modulus E"),
             number("poisson_ratio", "-", d.poisson_ratio, Range{-1.0, 0.5, false, true},
                    "Poisson's ratio nu (plane stress: 0.5 is valid)"),
-            number("density", "kg/m^3", d.density, positive(), "density rho (modal, dynamic)"),
+            number("density", "kg/m^3", d.density, positive(), "density rho (modal, dynamic)")
+                .when("analysis", {"modal", "dynamic"}),
             number("load", "N", d.load, positive(), "total parabolic end shear P along +y"),
             number("nodes_x", "-", double(d.nodes_x), Range{2.0, 1e5, true, true},
                    "nodes along x (an integer)"),
@@ -110,7 +111,8 @@ Parameters cantilever_efg_parameters() {
                    "Gauss points per cell and axis (an integer)"),
             number("d_max", "-", d.d_max, positive(), "support half-width / node spacing"),
             number("penalty_factor", "1/m", d.penalty_factor, positive(),
-                   "alpha / E: penalty alpha = penalty_factor * E [Pa/m] (thesis: 1e5)"),
+                   "alpha / E: penalty alpha = penalty_factor * E [Pa/m] (thesis: 1e5)")
+                .when("enforcement", {"penalty"}),
             choice("basis", {"orthogonal", "moment"}, d.basis,
                    "MLS form: weighted orthogonal basis (thesis) or moment matrix"),
             choice("plane", {"stress", "strain"}, d.plane,
@@ -118,7 +120,8 @@ Parameters cantilever_efg_parameters() {
             choice("enforcement", {"penalty", "nitsche"}, d.enforcement,
                    "essential conditions at x = 0: penalty (thesis) or Nitsche (consistent)"),
             number("nitsche_factor", "-", d.nitsche_factor, positive(),
-                   "Nitsche beta h / E (coercive above ~3; error flat from 10 to 1e3)"),
+                   "Nitsche beta h / E (coercive above ~3; error flat from 10 to 1e3)")
+                .when("enforcement", {"nitsche"}),
             number("node_perturbation", "-", d.node_perturbation, Range{0.0, 0.5, true, false},
                    "interior nodes moved at random by up to this fraction of the spacing"),
             number("node_seed", "-", double(d.node_seed), Range{0.0, 4294967295.0, true, true},
@@ -126,15 +129,21 @@ Parameters cantilever_efg_parameters() {
             choice("analysis", {"static", "modal", "dynamic"}, "static",
                    "static: Timoshenko beam; modal: frequencies; dynamic: Newmark free vibration"),
             number("newmark_gamma", "-", 0.5, positive(),
-                   "Newmark gamma (unconditionally stable iff 2 beta >= gamma >= 1/2)"),
-            number("newmark_beta", "-", 0.25, non_negative(), "Newmark beta (0: explicit)"),
+                   "Newmark gamma (unconditionally stable iff 2 beta >= gamma >= 1/2)")
+                .when("analysis", {"dynamic"}),
+            number("newmark_beta", "-", 0.25, non_negative(), "Newmark beta (0: explicit)")
+                .when("analysis", {"dynamic"}),
             number("tip_mass", "kg", 0.0, non_negative(),
-                   "point mass at the tip (L, 0) (modal, dynamic; oracle: Euler-Bernoulli)"),
+                   "point mass at the tip (L, 0) (modal, dynamic; oracle: Euler-Bernoulli)")
+                .when("analysis", {"modal", "dynamic"}),
             number("damping_coefficient", "N s/m^4", 0.0, non_negative(),
-                   "dynamic: C = int c Phi^T Phi t dOmega = (c / rho) M (mass-proportional)"),
+                   "dynamic: C = int c Phi^T Phi t dOmega = (c / rho) M (mass-proportional)")
+                .when("analysis", {"dynamic"}),
             number("dt", "s", std::nullopt, positive(),
-                   "time step (default T1/40, T1 of Timoshenko beam theory)"),
-            number("duration", "s", std::nullopt, positive(), "simulated time (default 3 T1)"),
+                   "time step (default T1/40, T1 of Timoshenko beam theory)")
+                .when("analysis", {"dynamic"}),
+            number("duration", "s", std::nullopt, positive(), "simulated time (default 3 T1)")
+                .when("analysis", {"dynamic"}),
         });
 }
 

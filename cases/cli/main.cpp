@@ -65,6 +65,7 @@ int run_case(const std::vector<std::string>& args, bool oracle) {
         } else
             throw UsageError("unknown option '" + args[i] + "'");
     }
+    params.check_applicability();
     if (options.vtk_every > 0 && !info.writes_snapshots)
         throw UsageError("option --vtk: case " + info.name +
                          " has no particles to write snapshots of");

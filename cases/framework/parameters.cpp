@@ -60,6 +60,19 @@ ParameterSpec choice(std::string name, std::vector<std::string> choices, std::st
     return s;
 }
 
+ParameterSpec ParameterSpec::when(std::string name, std::vector<std::string> values) const {
+    ParameterSpec s = *this;
+    s.only_with = std::move(name);
+    s.only_values = std::move(values);
+    return s;
+}
+
+ParameterSpec ParameterSpec::unless(std::string other) const {
+    ParameterSpec s = *this;
+    s.not_with = std::move(other);
+    return s;
+}
+
 std::string format_number(double x) {
     char buf[64];
     const auto r = std::to_chars(buf, buf + sizeof buf, x);
@@ -134,6 +147,29 @@ void Parameters::store_number(const ParameterSpec& s, double x, const std::strin
                          (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));
     numbers_[s.name] = x;
     given_[s.name] = true;
+}
+
+void Parameters::check_applicability() const {
+    for (const ParameterSpec& s : specs_) {
+        if (!given(s.name)) continue;
+        if (!s.only_with.empty()) {
+            const std::string& chosen = choice(s.only_with);
+            bool applies = false;
+            std::string allowed;
+            for (const auto& v : s.only_values) {
+                applies = applies || v == chosen;
+                allowed += (allowed.empty() ? "" : "|") + v;
+            }
+            if (!applies)
+                throw UsageError("parameter " + s.name + " applies only with " + s.only_with + "=" +
+                                 allowed + " (" + s.only_with + " = " + chosen +
+                                 "): remove it or choose the model it belongs to");
+        }
+        if (!s.not_with.empty() && given(s.not_with))
+            throw UsageError("parameter " + s.name + " does not apply when " + s.not_with +
+                             " is set (" + s.not_with + " = " + text(s.not_with) +
+                             " overrides it): give one of them");
+    }
 }
 
 double Parameters::number(const std::string& name) const {

@@ -42,6 +42,17 @@ struct ParameterSpec {
     std::optional<double> default_number; ///< absent: not set unless given
     std::string default_choice;
     Range range;
+    /// Applicability: the parameter means something only when the choice `only_with` has one
+    /// of `only_values` (empty: always), and not when the parameter `not_with` is set. Given
+    /// where it does not apply, it is refused rather than silently ignored.
+    std::string only_with;
+    std::vector<std::string> only_values;
+    std::string not_with;
+
+    /// This spec, applying only when choice `name` is one of `values`.
+    ParameterSpec when(std::string name, std::vector<std::string> values) const;
+    /// This spec, not applying when parameter `other` is given.
+    ParameterSpec unless(std::string other) const;
 };
 
 ParameterSpec number(std::string name, std::string unit, std::optional<double> default_value,
@@ -67,6 +78,10 @@ class Parameters {
     std::optional<double> optional_number(const std::string& name) const;
     const std::string& choice(const std::string& name) const;
     bool given(const std::string& name) const; ///< set explicitly by the user
+    /// Throw UsageError for a given parameter that does not apply to the chosen model
+    /// ("parameter thickness applies only with dimension=2 (dimension = 3)"). Called once all
+    /// settings are made (the command line, a study's settings).
+    void check_applicability() const;
 
     /// Throw UsageError "<name> = <value> is outside <range> (<why>)".
     [[noreturn]] void reject(const std::string& name, const std::string& allowed,

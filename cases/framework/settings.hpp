@@ -42,6 +42,7 @@ inline Parameters with(Parameters base, const Settings& settings) {
         else
             base.set(s.name, std::get<std::string>(s.value));
     }
+    base.check_applicability();
     return base;
 }
 

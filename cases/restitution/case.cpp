@@ -54,30 +54,40 @@ Parameters restitution_parameters() {
             number("radius", "m", 0.005, positive(), "bead radius r"),
             number("density", "kg/m^3", 2600.0, positive(), "bead density"),
             number("drop_height", "m", 0.34, positive(),
-                   "release height H of the centre above the base (ignored with impact_velocity)"),
+                   "release height H of the centre above the base")
+                .unless("impact_velocity"),
             number("impact_velocity", "m/s", std::nullopt, positive(),
                    "approach speed V at first touch (overrides drop_height)"),
             number("gravity", "m/s^2", 9.81, non_negative(), "gravitational acceleration g"),
             choice("model", {"linear", "hertz"}, "linear", "normal spring"),
             number("normal_stiffness", "N/m", std::nullopt, positive(),
-                   "linear contact stiffness k_n (alternative to effective_modulus)"),
+                   "linear contact stiffness k_n (alternative to effective_modulus)")
+                .when("model", {"linear"}),
             number("effective_modulus", "Pa", 1e7, positive(),
-                   "linear: PFC deformability k_n = A E/L (A = pi r^2 or 2 r t, L = r)"),
-            number("shear_modulus", "Pa", 3e7, positive(), "hertz: shear modulus G"),
+                   "linear: PFC deformability k_n = A E/L (A = pi r^2 or 2 r t, L = r)")
+                .when("model", {"linear"})
+                .unless("normal_stiffness"),
+            number("shear_modulus", "Pa", 3e7, positive(), "hertz: shear modulus G")
+                .when("model", {"hertz"}),
             number("poisson_ratio", "-", 0.5, Range{-1.0, 0.5, false, true},
-                   "hertz: Poisson's ratio nu (0.5, incompressible, is valid)"),
+                   "hertz: Poisson's ratio nu (0.5, incompressible, is valid)")
+                .when("model", {"hertz"}),
             choice("dashpot", {"viscous", "stiffness_proportional"}, "viscous",
                    "viscous: c = 2 zeta sqrt(m k); stiffness_proportional: c = beta k"),
-            number("damping_ratio", "-", 0.1, non_negative(), "viscous: critical damping ratio"),
+            number("damping_ratio", "-", 0.1, non_negative(), "viscous: critical damping ratio")
+                .when("dashpot", {"viscous"}),
             number("stiffness_damping", "s", 0.0, non_negative(),
-                   "stiffness_proportional: beta in c = beta k"),
+                   "stiffness_proportional: beta in c = beta k")
+                .when("dashpot", {"stiffness_proportional"}),
             choice("dashpot_stiffness", {"tangent", "secant"}, "tangent",
-                   "hertz: stiffness the viscous dashpot sees, 1.5 k_H d^0.5 or k_H d^0.5"),
+                   "hertz: stiffness the viscous dashpot sees, 1.5 k_H d^0.5 or k_H d^0.5")
+                .when("model", {"hertz"}),
             choice("tension", {"full", "no_tension"}, "full",
                    "full: dashpot may pull, contact ends at zero overlap; no_tension: F >= 0"),
             number("dt_fraction", "-", 0.01, Range{0.0, 1.0, false, true},
                    "time step as a fraction of the contact duration estimate"),
-            number("thickness", "m", 1.0, positive(), "2D: disc thickness (mass per thickness)"),
+            number("thickness", "m", 1.0, positive(), "2D: disc thickness (mass per thickness)")
+                .when("dimension", {"2"}),
         });
 }
 
