@@ -122,3 +122,32 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(!fs::exists(base / "new" / "deeper.incomplete"));
     fs::remove_all(base);
 }
+
+BOOST_AUTO_TEST_CASE(
+    a_bead_that_cannot_rebound_is_a_result,
+    *boost::unit_test::description(
+        "a bead whose energy is used up in contact (zeta = 0.9, a soft spring, a 1 mm fall) "
+        "answers with exit status 0, outcome 'rests on the base' and restitution_coefficient "
+        "0, from the kernel and from the oracle alike; the contact duration, which does not "
+        "exist, is absent.")) {
+    const fs::path base = scratch("rest");
+    for (const char* command : {"run", "oracle"}) {
+        const fs::path out = base / command;
+        const CliOutcome o = run_demefg_as_given(
+            std::string(command) +
+            " restitution --set damping_ratio=0.9 --set effective_modulus=1e5 --set "
+            "drop_height=0.006 --out " +
+            out.string());
+        BOOST_TEST_CONTEXT(command << ": " << o.stderr_text) {
+            BOOST_REQUIRE(o.status == 0);
+            const nlohmann::json j = read_json(out / "result.json");
+            BOOST_TEST(j["outcome"] == "rests on the base");
+            BOOST_TEST(j["outputs"]["restitution_coefficient"] == 0.0);
+            BOOST_TEST(!j["outputs"].contains("contact_duration"));
+        }
+    }
+    const fs::path out = base / "rebound";
+    BOOST_REQUIRE(run_demefg_as_given("run restitution --out " + out.string()).status == 0);
+    BOOST_TEST(read_json(out / "result.json")["outcome"] == "rebounds");
+    fs::remove_all(base);
+}

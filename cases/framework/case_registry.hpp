@@ -19,6 +19,9 @@ struct CaseResult {
     std::vector<std::pair<std::string, std::optional<double>>> outputs;
     std::vector<Table> series; ///< written as <name>.csv beside result.json
     std::vector<std::string> notes;
+    /// The physical outcome where a case has several (restitution: "rebounds" or "rests on
+    /// the base"); empty where there is one. A physical outcome is a result, not an error.
+    std::string outcome;
     double wall_seconds = 0.0;
 
     void output(const std::string& name, std::optional<double> value) {

@@ -43,6 +43,7 @@ void write_result(const std::string& dir, const std::string& case_name, const Pa
     for (const auto& t : result.series)
         series[t.name] = t.name + ".csv";
     j["series"] = series;
+    if (!result.outcome.empty()) j["outcome"] = result.outcome;
     j["notes"] = result.notes;
     j["wall_seconds"] = result.wall_seconds;
     // Series first, result.json last: a result.json on disk means the run completed.
@@ -59,7 +60,9 @@ std::string summary_text(const std::string& case_name, const Parameters& params,
     for (const auto& s : params.specs()) {
         out << (k++ % 4 == 0 ? "\n    " : "  ") << s.name << "=" << params.text(s.name);
     }
-    out << "\n  outputs:\n";
+    out << "\n";
+    if (!result.outcome.empty()) out << "  outcome: " << result.outcome << "\n";
+    out << "  outputs:\n";
     for (const auto& [name, value] : result.outputs) {
         if (!value) continue; // does not apply to this run
         char buf[64];

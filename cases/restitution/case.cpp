@@ -263,6 +263,7 @@ namespace {
 CaseResult to_case_result(const std::string& engine, const RestitutionMeasurement& m) {
     CaseResult r;
     r.engine = engine;
+    r.outcome = "rebounds";
     r.output("restitution_coefficient", m.restitution_coefficient);
     r.output("rebound_height_ratio", m.rebound_height_ratio);
     r.output("contact_duration", m.contact_duration);
@@ -270,6 +271,19 @@ CaseResult to_case_result(const std::string& engine, const RestitutionMeasuremen
     r.output("max_normal_force", m.max_normal_force);
     r.output("energy_balance_error", m.energy_balance_error);
     r.wall_seconds = m.wall_seconds;
+    return r;
+}
+
+// A bead that cannot leave the base (its energy relative to the touch point is used up while
+// gravity holds it in contact) is a physical outcome: e = 0 and rebound height 0, the
+// contact never ends, so its duration and peaks are not given.
+CaseResult at_rest(const std::string& engine, const std::string& why) {
+    CaseResult r;
+    r.engine = engine;
+    r.outcome = "rests on the base";
+    r.output("restitution_coefficient", 0.0);
+    r.output("rebound_height_ratio", 0.0);
+    r.notes.push_back(why);
     return r;
 }
 
@@ -286,7 +300,12 @@ CaseInfo restitution_case_info() {
         controls.vtk_every = o.vtk_every;
         controls.vtk_dir = o.out_dir;
         Table history;
-        const RestitutionMeasurement m = run_restitution_dem(s, controls, &history);
+        RestitutionMeasurement m;
+        try {
+            m = run_restitution_dem(s, controls, &history);
+        } catch (const BeadAtRest& e) {
+            return at_rest("dem", e.what());
+        }
         CaseResult r = to_case_result("dem", m);
         r.output("time_step", s.dt);
         r.output("stable_time_step", s.stable_dt);
@@ -296,7 +315,14 @@ CaseInfo restitution_case_info() {
     };
     info.oracle = [](const Parameters& p) {
         const RestitutionSetup s = restitution_setup(p);
-        const RestitutionMeasurement m = run_restitution_oracle(s);
+        RestitutionMeasurement m;
+        try {
+            m = run_restitution_oracle(s);
+        } catch (const oracle::BodyAtRest& e) {
+            CaseResult r = at_rest("oracle", e.what());
+            r.output("closed_form_restitution", restitution_closed_form(s));
+            return r;
+        }
         CaseResult r = to_case_result("oracle", m);
         r.output("closed_form_restitution", restitution_closed_form(s));
         r.notes.push_back("one-contact ODE by CVODE (rtol 1e-12); energy_balance_error is not "

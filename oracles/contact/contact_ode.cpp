@@ -259,7 +259,7 @@ ContactOdeResult solve_contact_ode(const ContactOdeInput& input) {
     bool peak_overlap_found = false;
     while (true) {
         if (!session.advance(give_up_time)) {
-            throw std::runtime_error(
+            throw BodyAtRest(
                 "solve_contact_ode: the body comes to rest in contact (no end of contact "
                 "within " +
                 format_number(give_up_contact_times) +
@@ -276,7 +276,7 @@ ContactOdeResult solve_contact_ode(const ContactOdeInput& input) {
             result.max_normal_force = std::max(result.max_normal_force, law.force(overlap, rate));
         }
         if (found[energy_exhausted] != 0) {
-            throw std::runtime_error(
+            throw BodyAtRest(
                 "solve_contact_ode: the body comes to rest in contact (gravity holds it: its "
                 "energy relative to the touch point reached zero at t = " +
                 format_number(session.time()) + " s)");
@@ -292,10 +292,9 @@ ContactOdeResult solve_contact_ode(const ContactOdeInput& input) {
     // body creeping to rest at delta = 0 (full, overdamped): no restitution is resolved.
     const double rebound_resolution = rebound_resolution_factor * absolute_tolerance[1];
     if (result.end_speed <= rebound_resolution) {
-        throw std::runtime_error(
-            "solve_contact_ode: the body comes to rest in contact (rebound speed " +
-            format_number(result.end_speed) + " m/s is below the resolution " +
-            format_number(rebound_resolution) + " m/s of the integration)");
+        throw BodyAtRest("solve_contact_ode: the body comes to rest in contact (rebound speed " +
+                         format_number(result.end_speed) + " m/s is below the resolution " +
+                         format_number(rebound_resolution) + " m/s of the integration)");
     }
     if (!peak_overlap_found) { // the end needs delta_dot < 0, so the peak comes first
         throw std::runtime_error("solve_contact_ode: the contact ended before its peak overlap");

@@ -12,6 +12,8 @@
 // gravity g [m/s^2] pushes the body into the contact (0 for the closed forms).
 #pragma once
 
+#include <stdexcept>
+
 namespace demefg::oracle {
 
 enum class OdeSpring { linear, hertz };
@@ -42,9 +44,16 @@ struct ContactOdeResult {
     long steps;                     ///< CVODE internal steps taken
 };
 
+/// The body never leaves the base: it comes to rest in contact under gravity (a physical
+/// outcome, not a failure of the integration).
+class BodyAtRest : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
 /// Integrate one contact from touch to its end. Throws std::invalid_argument for bad input
 /// and std::runtime_error naming the CVODE function that failed. If the body never leaves
-/// (it comes to rest in contact under gravity) the result says so by a runtime_error.
+/// (it comes to rest in contact under gravity) it throws BodyAtRest, saying why.
 ContactOdeResult solve_contact_ode(const ContactOdeInput& input);
 
 } // namespace demefg::oracle
