@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -150,4 +151,36 @@ BOOST_AUTO_TEST_CASE(
     BOOST_REQUIRE(run_demefg_as_given("run restitution --out " + out.string()).status == 0);
     BOOST_TEST(read_json(out / "result.json")["outcome"] == "rebounds");
     fs::remove_all(base);
+}
+
+BOOST_AUTO_TEST_CASE(
+    runs_beyond_their_cost_cap_are_refused_before_any_work,
+    *boost::unit_test::description(
+        "a run whose estimated cost exceeds its documented cap is refused at once (exit 2, "
+        "nothing written) with the estimate, the parameters that produce it and the cap that "
+        "lifts it: restitution dt_fraction 1e-8 (max_steps), asperity base_count 1e5 or dt "
+        "1e-30 (max_particle_steps), cantilever-efg 1e5 x 1e5 nodes (max_memory); raising the "
+        "cap lets the run go.")) {
+    expect_refused("run restitution --set dt_fraction=1e-8", "max_steps");
+    expect_refused("run asperity --set base_count=1e5", "max_particle_steps");
+    expect_refused("oracle asperity --set dt=1e-30", "max_particle_steps");
+    expect_refused("run cantilever-efg --set nodes_x=1e5 --set nodes_y=1e5", "max_memory");
+    expect_refused("run cantilever-efg --set nodes_x=1e5 --set nodes_y=1e5", "dofs");
+    BOOST_TEST(run_demefg("run restitution --set dt_fraction=1e-5 --set max_steps=2e7").status ==
+               0);
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_run_longer_than_two_seconds_prints_progress,
+    *boost::unit_test::description(
+        "a kernel run that takes more than 2 s says so on stderr while it runs, and still "
+        "answers with exit status 0 (DEMEFG_PROGRESS_AFTER=0 moves the first line to the "
+        "start, so the test does not depend on the machine's speed).")) {
+    ::setenv("DEMEFG_PROGRESS_AFTER", "0", 1);
+    const CliOutcome o = run_demefg("run asperity");
+    ::unsetenv("DEMEFG_PROGRESS_AFTER");
+    BOOST_TEST_CONTEXT(o.stderr_text) {
+        BOOST_TEST(o.status == 0);
+        BOOST_TEST(o.stderr_text.find("demefg: asperity kernel run") != std::string::npos);
+    }
 }

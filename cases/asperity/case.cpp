@@ -36,6 +36,8 @@
 // ============================================================================================
 #include "cases/asperity/case.hpp"
 
+#include "cases/framework/progress.hpp"
+
 #include "oracles/asperity/event_driven.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
@@ -74,6 +76,8 @@ Parameters asperity_parameters() {
                    "DEM time step (default: 1/20 of the critical step at the hardest impact)"),
             number("restitution_coefficient", "-", std::nullopt, closed(0.0, 1.0),
                    "oracle: e (default: from damping_ratio by restitution_from)"),
+            number("max_particle_steps", "-", 1e10, Range{1.0, 1e18, true, true},
+                   "cap on the DEM's work: steps for the longest travel (500 s) times discs"),
             choice("restitution_from", {"hertz", "kawaguchi"}, "hertz",
                    "oracle: e from damping_ratio by Antypov-Elliott (Hertz + dashpot) or "
                    "Kawaguchi (linear spring-dashpot, the thesis's eq. 5.21)"),
@@ -135,6 +139,16 @@ AsperitySetup asperity_setup(const Parameters& p) {
     } else {
         s.dt = dt_fraction_of_critical * s.stable_dt;
     }
+    // The cost, before any work: at most asperity_max_travel_time / dt steps, each touching
+    // every disc (the moving one and the base discs, through the pair-list rebuilds).
+    const double particle_steps = asperity_max_travel_time / s.dt * (double(s.base_count) + 1.0);
+    if (!(particle_steps <= p.number("max_particle_steps")))
+        throw UsageError("parameters dt = " + fmt(s.dt) + " s" +
+                         (p.given("dt") ? "" : " (from the critical step)") + " and base_count = " +
+                         p.text("base_count") + " make up to " + fmt(particle_steps) +
+                         " particle-steps (" + format_number(asperity_max_travel_time) +
+                         " s of travel), above max_particle_steps = " +
+                         p.text("max_particle_steps") + ": raise max_particle_steps to run it");
 
     if (auto e = p.optional_number("restitution_coefficient")) {
         s.restitution = *e;
@@ -231,9 +245,8 @@ AsperityMeasurement run_asperity_oracle(const AsperitySetup& s, double sample_in
 
 namespace {
 
-constexpr double rest_speed = 1e-3;       // [m/s]
-constexpr double rest_hold = 0.2;         // [s]
-constexpr double max_travel_time = 500.0; // [s]: no rest by then is a bug, not a result
+constexpr double rest_speed = 1e-3; // [m/s]
+constexpr double rest_hold = 0.2;   // [s]
 
 using Law = dem::NormalLaw<dem::HertzSpring, dem::ViscousDashpot>;
 
@@ -276,6 +289,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     const double y_start = s.radius + s.base_radius;
     const double kinetic_0 = 0.5 * s.mass * s.initial_velocity * s.initial_velocity;
     bool ended = false;
+    Progress progress("asperity kernel run (at rest in a valley ends it)", 0.0);
     double total_0 = 0.0, worst_balance = 0.0, slow_since = -1.0, mechanical = 0.0;
     for (;;) {
         const Vec<2> x_n = x;      // level n
@@ -288,6 +302,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         solver.step();
         const long n = solver.step_count() - 1;
         const double t = solver.force_time();
+        progress.tick(double(n));
         const Vec<2> v_n = 0.5 * (v_before + v); // v^n
         const auto& ledger = solver.energy();
         if (n == 0) total_0 = ledger.total();
@@ -347,9 +362,9 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         } else {
             slow_since = -1.0;
         }
-        if (t > max_travel_time)
+        if (t > asperity_max_travel_time)
             throw std::runtime_error("asperity DEM: no rest within " +
-                                     format_number(max_travel_time) + " s");
+                                     format_number(asperity_max_travel_time) + " s");
     }
     m.steps = solver.step_count();
     m.time_to_rest = slow_since;

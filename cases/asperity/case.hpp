@@ -13,6 +13,9 @@ namespace demefg::cases {
 /// The parameters with their thesis defaults (§5.3).
 Parameters asperity_parameters();
 
+/// The longest travel the DEM follows [s]: no rest by then is reported as a failure.
+inline constexpr double asperity_max_travel_time = 500.0;
+
 /// Validated physical set-up (SI units; 2D discs carry mass per unit thickness).
 struct AsperitySetup {
     double radius = 0, base_radius = 0, gap_ratio = 0, density = 0, gravity = 0;

@@ -142,6 +142,9 @@ Parameters cantilever_efg_parameters() {
             number("dt", "s", std::nullopt, positive(),
                    "time step (default T1/40, T1 of Timoshenko beam theory)")
                 .when("analysis", {"dynamic"}),
+            number("max_memory", "B", 8e9, positive(),
+                   "cap on the estimated memory of the stiffness matrix and its Cholesky "
+                   "factor; raise it to run larger grids"),
             number("duration", "s", std::nullopt, positive(), "simulated time (default 3 T1)")
                 .when("analysis", {"dynamic"}),
         });
@@ -195,6 +198,23 @@ CantileverSetup cantilever_setup(const Parameters& p) {
     b.nodes_y = integer_parameter(p, "nodes_y", "the integers in [2, 1e+05]");
     b.gauss_order = integer_parameter(p, "gauss_order", "the integers in [1, 64]");
     b.d_max = p.number("d_max");
+    // The cost, before any work: K has one block per pair of nodes whose supports overlap,
+    // (4 d_max + 1)^2 nodes per row on a regular grid (fewer at the boundary), stored as a
+    // value and an index (12 B); the sparse Cholesky factor is taken as four times that
+    // (nested-dissection fill of a 2D grid at these sizes).
+    {
+        const double per_axis = 4.0 * b.d_max + 1.0;
+        const double dofs = 2.0 * double(b.nodes_x) * double(b.nodes_y);
+        const double row =
+            2.0 * std::min(double(b.nodes_x), per_axis) * std::min(double(b.nodes_y), per_axis);
+        const double bytes = 5.0 * 12.0 * dofs * row;
+        if (!(bytes <= p.number("max_memory")))
+            throw UsageError("parameters nodes_x = " + p.text("nodes_x") +
+                             ", nodes_y = " + p.text("nodes_y") + ", d_max = " + p.text("d_max") +
+                             " need about " + fmt(bytes / 1e6) + " MB for " +
+                             fmt(dofs) + " dofs, above max_memory = " +
+                             p.text("max_memory") + " B: raise max_memory to run it");
+    }
     b.penalty_factor = p.number("penalty_factor");
     b.basis = p.choice("basis");
     b.plane = p.choice("plane");

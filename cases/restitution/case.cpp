@@ -86,6 +86,9 @@ Parameters restitution_parameters() {
                    "full: dashpot may pull, contact ends at zero overlap; no_tension: F >= 0"),
             number("dt_fraction", "-", 0.01, Range{0.0, 1.0, false, true},
                    "time step as a fraction of the contact duration estimate"),
+            number("max_steps", "-", 1e7, Range{1.0, 1e15, true, true},
+                   "cap on the kernel's steps (the contact is followed for up to 100 contact "
+                   "durations, 10 + 100 / dt_fraction steps); raise it to run finer steps"),
             number("thickness", "m", 1.0, positive(), "2D: disc thickness (mass per thickness)")
                 .when("dimension", {"2"}),
         });
@@ -198,6 +201,15 @@ RestitutionSetup restitution_setup(const Parameters& p) {
             ? dem::linear_contact_duration(s.stiffness, s.mass)
             : dem::hertz_contact_duration(s.stiffness, s.mass, s.impact_speed);
     s.dt = p.number("dt_fraction") * s.contact_duration_estimate;
+    // The cost, before any work: the kernel follows the contact for at most 100 contact
+    // durations (beyond, the bead is taken to rest on the base).
+    const double step_limit = 10.0 + 100.0 * s.contact_duration_estimate / s.dt;
+    if (!(step_limit <= p.number("max_steps")))
+        throw UsageError("parameter dt_fraction = " + p.text("dt_fraction") + " makes up to " +
+                         fmt(step_limit) +
+                         " steps (100 contact durations), above max_steps = " +
+                         p.text("max_steps") + ": raise max_steps to run it");
+    s.step_limit = long(step_limit);
 
     // A-priori stable limit at the largest stiffness the contact reaches (the elastic peak
     // overlap bounds the damped one; the kernel checks every step as well).

@@ -34,7 +34,8 @@ struct RestitutionSetup {
     bool no_tension = false;
     double contact_duration_estimate = 0; ///< [s]
     double dt = 0;                        ///< dt_fraction * contact_duration_estimate [s]
-    double stable_dt = 0;                 ///< a-priori stable limit at the peak stiffness [s]
+    long step_limit = 0;  ///< steps after which the bead is taken to rest (100 durations)
+    double stable_dt = 0; ///< a-priori stable limit at the peak stiffness [s]
 };
 
 /// Build and validate; throws UsageError with one line naming the offending parameter.

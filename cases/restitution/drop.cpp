@@ -14,6 +14,8 @@
 // sampling of the events.
 #include "cases/restitution/case.hpp"
 
+#include "cases/framework/progress.hpp"
+
 #include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "dem/vtk_writer.hpp"
@@ -116,8 +118,10 @@ ContactRecord step_until_the_contact_ends(const RestitutionSetup& s, dem::Scene<
     ContactRecord rec;
     bool touched = false;
     double previous_overlap = 0, previous_push = 0, energy_0 = 0;
-    const long max_steps = 10 + long(100.0 * s.contact_duration_estimate / dt);
+    const long max_steps = s.step_limit;
+    Progress progress("restitution kernel run", double(max_steps));
     for (;;) {
+        progress.tick(double(solver.step_count()));
         if (solver.step_count() > max_steps)
             throw BeadAtRest("the contact did not end within 100 contact durations: the bead "
                              "came to rest on the base");
