@@ -39,20 +39,17 @@ nlohmann::json read_json(const fs::path& p) {
 } // namespace
 
 BOOST_AUTO_TEST_CASE(
-    a_non_finite_output_is_a_failed_run_not_a_result,
+    derived_quantities_out_of_scale_are_refused_naming_the_parameters_behind_them,
     *boost::unit_test::description(
-        "a run whose output comes out non-finite (cantilever-efg with length 1e-300) ends with "
-        "exit status 3 and one line naming the output and the parameters set, and writes "
-        "nothing.")) {
-    const CliOutcome o = run_demefg("run cantilever-efg --set length=1e-300");
-    BOOST_TEST_CONTEXT(o.stderr_text) {
-        BOOST_TEST(o.status == 3);
-        BOOST_TEST(line_count(o.stderr_text) == 1u);
-        BOOST_TEST(o.stderr_text.find("length=1e-300") != std::string::npos);
-        BOOST_TEST(o.stderr_text.find("not a finite number") != std::string::npos);
-        BOOST_TEST(!o.wrote_output);
-        BOOST_TEST(!o.left_staging);
-    }
+        "a derived quantity out of double precision's scale is refused before the run (exit "
+        "2), naming the user's parameters that produced it, not a later one it upsets: "
+        "radius 1e-300 (the bead mass), density 1e-300 (a peak overlap below what positions "
+        "resolve), cantilever-efg length 1e-300 (the deflection scale), asperity radius "
+        "1e-200 (the disc mass).")) {
+    expect_refused("run restitution --set radius=1e-300", "radius = 1e-300, density = 2600");
+    expect_refused("oracle restitution --set density=1e-300", "density = 1e-300");
+    expect_refused("run cantilever-efg --set length=1e-300", "length = 1e-300");
+    expect_refused("run asperity --set radius=1e-200", "radius = 1e-200");
 }
 
 BOOST_AUTO_TEST_CASE(

@@ -9,11 +9,15 @@
 #include "cases/framework/atomic_files.hpp"
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/number_text.hpp"
+#include "cases/framework/run_guard.hpp"
 #include "cases/framework/settings.hpp"
 #include "cases/framework/study_registry.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <new>
 #include <set>
 #include <sstream>
 #include <string>
@@ -196,4 +200,48 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(parse_positive_integer("10", 1e9).value == 10.0);
     for (const char* text : {"0", "-3", "+3", "1.5", "1e3", "0x10", " 4", "4 ", "1e10"})
         BOOST_TEST(!parse_positive_integer(text, 1e9).ok, text);
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_run_that_fails_after_starting_is_reported_with_its_context,
+    *boost::unit_test::description(
+        "guarded_run turns a non-finite output or series value, a library exception and an "
+        "allocation failure into a RunFailure (exit status 3) whose one line names the case, "
+        "the engine and the parameters the user set; a UsageError passes through (exit 2).")) {
+    Parameters p("demo", {number("x", "m", 1.0, positive(), "")});
+    p.set("x", 2.0);
+    auto nan_output = [] {
+        CaseResult r;
+        r.output("y", std::nan(""));
+        return r;
+    };
+    auto nan_series = [] {
+        CaseResult r;
+        r.output("y", 1.0);
+        Table t;
+        t.name = "history";
+        t.columns = {"t"};
+        t.add_row({std::numeric_limits<double>::infinity()});
+        r.series.push_back(t);
+        return r;
+    };
+    auto library = []() -> CaseResult { throw std::runtime_error("TridiagEigen: failed"); };
+    auto memory = []() -> CaseResult { throw std::bad_alloc(); };
+    auto usage = []() -> CaseResult { throw UsageError("parameter x = 2 is wrong"); };
+    using demefg::verification::rejects;
+    rejects<RunFailure>([&] { guarded_run("demo", "kernel run", p, nan_output); },
+                        {"case demo", "kernel run", "x=2", "output y", "not a finite number"});
+    rejects<RunFailure>([&] { guarded_run("demo", "oracle", p, nan_series); },
+                        {"oracle", "series history", "not a finite number"});
+    rejects<RunFailure>([&] { guarded_run("demo", "kernel run", p, library); },
+                        {"x=2", "TridiagEigen: failed"});
+    rejects<RunFailure>([&] { guarded_run("demo", "kernel run", p, memory); }, {"x=2", "memory"});
+    rejects<UsageError>([&] { guarded_run("demo", "kernel run", p, usage); }, {"x = 2"});
+    const CaseResult fine = guarded_run("demo", "kernel run", p, [] {
+        CaseResult r;
+        r.output("y", 3.0);
+        r.output("not_applicable", std::nullopt);
+        return r;
+    });
+    BOOST_TEST(*fine.get("y") == 3.0);
 }

@@ -117,6 +117,9 @@ AsperitySetup asperity_setup(const Parameters& p) {
     s.mass = dem::particle_mass<2>(s.density, s.radius);
     s.hertz_stiffness = dem::hertz_stiffness_pfc(s.shear_modulus, s.poisson_ratio,
                                                  dem::hertz_radius_pfc(s.radius, s.base_radius));
+    require_positive(p, "the disc mass", s.mass, "kg/m", {"radius", "density"});
+    require_positive(p, "the Hertz stiffness", s.hertz_stiffness, "N/m^1.5",
+                     {"shear_modulus", "poisson_ratio", "radius", "base_radius"});
     s.spacing = (2.0 + s.gap_ratio) * s.base_radius;
 
     // Every normal impact speed is below the speed the disc can have anywhere: v0 plus the
@@ -139,16 +142,21 @@ AsperitySetup asperity_setup(const Parameters& p) {
     } else {
         s.dt = dt_fraction_of_critical * s.stable_dt;
     }
+    require_positive(p, "the time step", s.dt, "s",
+                     p.given("dt") ? std::vector<std::string>{"dt"}
+                                   : std::vector<std::string>{"shear_modulus", "radius", "density",
+                                                              "initial_velocity"});
     // The cost, before any work: at most asperity_max_travel_time / dt steps, each touching
     // every disc (the moving one and the base discs, through the pair-list rebuilds).
     const double particle_steps = asperity_max_travel_time / s.dt * (double(s.base_count) + 1.0);
     if (!(particle_steps <= p.number("max_particle_steps")))
-        throw UsageError("parameters dt = " + fmt(s.dt) + " s" +
-                         (p.given("dt") ? "" : " (from the critical step)") + " and base_count = " +
-                         p.text("base_count") + " make up to " + fmt(particle_steps) +
-                         " particle-steps (" + format_number(asperity_max_travel_time) +
-                         " s of travel), above max_particle_steps = " +
-                         p.text("max_particle_steps") + ": raise max_particle_steps to run it");
+        throw UsageError(
+            "parameters dt = " + fmt(s.dt) + " s" +
+            (p.given("dt") ? "" : " (from the critical step)") +
+            " and base_count = " + p.text("base_count") + " make up to " + fmt(particle_steps) +
+            " particle-steps (" + format_number(asperity_max_travel_time) +
+            " s of travel), above max_particle_steps = " + p.text("max_particle_steps") +
+            ": raise max_particle_steps to run it");
 
     if (auto e = p.optional_number("restitution_coefficient")) {
         s.restitution = *e;

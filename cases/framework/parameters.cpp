@@ -3,6 +3,7 @@
 #include "cases/framework/number_text.hpp"
 
 #include <cerrno>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -71,6 +72,18 @@ ParameterSpec ParameterSpec::unless(std::string other) const {
     ParameterSpec s = *this;
     s.not_with = std::move(other);
     return s;
+}
+
+void require_positive(const Parameters& p, const std::string& quantity, double value,
+                      const std::string& unit, const std::vector<std::string>& from) {
+    if (std::isfinite(value) && value >= DBL_MIN) return;
+    std::string names;
+    for (const auto& n : from)
+        names += (names.empty() ? "" : ", ") + n + " = " + p.text(n);
+    throw UsageError(std::string(from.size() > 1 ? "parameters " : "parameter ") + names +
+                     " give " + quantity + " = " + format_number(value) +
+                     (unit.empty() ? "" : " " + unit) +
+                     ", not a positive finite number: choose values on a physical scale");
 }
 
 std::string format_number(double x) {

@@ -102,6 +102,14 @@ class Parameters {
     std::map<std::string, bool> given_;
 };
 
+/// A quantity the case derives from the parameters (a mass, a stiffness, a time step) must be
+/// a positive, finite, normal double; otherwise the run is refused (UsageError) naming the
+/// parameters `from` it comes from, with their values:
+///   "parameters radius = 1e-300, density = 2600 give the bead mass = 0 kg, not a positive
+///    finite number: choose values on a physical scale".
+void require_positive(const Parameters& p, const std::string& quantity, double value,
+                      const std::string& unit, const std::vector<std::string>& from);
+
 /// Shortest round-trip text of a double (for messages and JSON-adjacent output).
 std::string format_number(double x);
 

@@ -126,6 +126,9 @@ RestitutionSetup restitution_setup(const Parameters& p) {
     s.gravity = p.number("gravity");
     s.mass = s.dimension == 3 ? dem::particle_mass<3>(s.density, s.radius)
                               : dem::particle_mass<2>(s.density, s.radius, s.thickness);
+    require_positive(p, "the bead mass", s.mass, "kg",
+                     s.dimension == 3 ? std::vector<std::string>{"radius", "density"}
+                                      : std::vector<std::string>{"radius", "density", "thickness"});
     if (auto v = p.optional_number("impact_velocity")) {
         s.impact_speed = *v;
         s.fall_height = s.gravity > 0 ? s.impact_speed * s.impact_speed / (2.0 * s.gravity) : 0.0;
@@ -138,6 +141,8 @@ RestitutionSetup restitution_setup(const Parameters& p) {
             p.reject("gravity", "(0, inf) m/s^2", "a drop needs gravity; or set impact_velocity");
         s.fall_height = h - s.radius;
         s.impact_speed = std::sqrt(2.0 * s.gravity * s.fall_height);
+        require_positive(p, "the impact speed sqrt(2 g (H - r))", s.impact_speed, "m/s",
+                         {"drop_height", "radius", "gravity"});
     }
 
     s.spring = p.choice("model") == "hertz" ? SpringModel::hertz : SpringModel::linear;
@@ -186,6 +191,24 @@ RestitutionSetup restitution_setup(const Parameters& p) {
     const double elastic_peak = s.spring == SpringModel::linear
                                     ? s.impact_speed * std::sqrt(s.mass / s.stiffness)
                                     : dem::hertz_peak_overlap(s.stiffness, s.mass, s.impact_speed);
+    // ... and below what positions of the bead's size resolve: an overlap of a few ulps of
+    // the radius is round-off, not a contact. 1e6 ulps (1e-12 m at r = 5 mm) keeps e to
+    // ~1e-6 of the peak.
+    const double resolvable = 1e6 * (std::nextafter(s.radius, 2.0 * s.radius) - s.radius);
+    if (!(elastic_peak >= resolvable)) {
+        const std::string stiffness =
+            s.spring == SpringModel::hertz
+                ? "shear_modulus = " + p.text("shear_modulus")
+                : (p.given("normal_stiffness")
+                       ? "normal_stiffness = " + p.text("normal_stiffness")
+                       : "effective_modulus = " + p.text("effective_modulus"));
+        throw UsageError("parameters density = " + p.text("density") +
+                         ", radius = " + p.text("radius") + ", " + stiffness +
+                         " give an elastic peak overlap " + format_number(elastic_peak) +
+                         " m, below the " + format_number(resolvable) +
+                         " m that positions of this radius resolve: the bead is too light or the "
+                         "contact too stiff for double precision");
+    }
     if (elastic_peak > 0.5 * s.radius) {
         const std::string name =
             s.spring == SpringModel::hertz
@@ -200,14 +223,27 @@ RestitutionSetup restitution_setup(const Parameters& p) {
         s.spring == SpringModel::linear
             ? dem::linear_contact_duration(s.stiffness, s.mass)
             : dem::hertz_contact_duration(s.stiffness, s.mass, s.impact_speed);
+    {
+        const std::vector<std::string> from =
+            s.spring == SpringModel::hertz
+                ? std::vector<std::string>{"shear_modulus", "poisson_ratio", "radius", "density"}
+                : (p.given("normal_stiffness")
+                       ? std::vector<std::string>{"normal_stiffness", "radius", "density"}
+                       : std::vector<std::string>{"effective_modulus", "radius", "density"});
+        require_positive(p, "the contact stiffness", s.stiffness,
+                         s.spring == SpringModel::hertz ? "N/m^1.5" : "N/m", from);
+        require_positive(p, "the contact duration estimate", s.contact_duration_estimate, "s",
+                         from);
+    }
     s.dt = p.number("dt_fraction") * s.contact_duration_estimate;
+    require_positive(p, "the time step dt_fraction * contact duration", s.dt, "s",
+                     {"dt_fraction", "radius", "density"});
     // The cost, before any work: the kernel follows the contact for at most 100 contact
     // durations (beyond, the bead is taken to rest on the base).
     const double step_limit = 10.0 + 100.0 * s.contact_duration_estimate / s.dt;
     if (!(step_limit <= p.number("max_steps")))
         throw UsageError("parameter dt_fraction = " + p.text("dt_fraction") + " makes up to " +
-                         fmt(step_limit) +
-                         " steps (100 contact durations), above max_steps = " +
+                         fmt(step_limit) + " steps (100 contact durations), above max_steps = " +
                          p.text("max_steps") + ": raise max_steps to run it");
     s.step_limit = long(step_limit);
 
