@@ -181,3 +181,28 @@ BOOST_AUTO_TEST_CASE(
         BOOST_TEST(o.stderr_text.find("demefg: asperity kernel run") != std::string::npos);
     }
 }
+
+BOOST_AUTO_TEST_CASE(
+    a_run_near_the_stability_limit_warns_about_its_accuracy,
+    *boost::unit_test::description(
+        "a stable but inaccurate run (restitution dt_fraction 0.5, limit 0.576: e = 0.547 for "
+        "0.729) answers with exit status 0 and warns, on stderr and in result.json's warnings, "
+        "that its error bound and energy balance exceed 0.01; the default run has no warning "
+        "and reports its error bound.")) {
+    const fs::path base = scratch("warn");
+    const CliOutcome o =
+        run_demefg_as_given("run restitution --set dt_fraction=0.5 --out " + (base / "a").string());
+    BOOST_TEST_CONTEXT(o.stderr_text) {
+        BOOST_REQUIRE(o.status == 0);
+        BOOST_TEST(o.stderr_text.find("demefg: warning: the error bound") != std::string::npos);
+        const nlohmann::json j = read_json(base / "a" / "result.json");
+        BOOST_TEST(j["warnings"].size() == 2u);
+        BOOST_TEST(j["outputs"]["restitution_error_bound"].get<double>() > 0.01);
+    }
+    BOOST_REQUIRE(run_demefg_as_given("run restitution --out " + (base / "b").string()).status ==
+                  0);
+    const nlohmann::json j = read_json(base / "b" / "result.json");
+    BOOST_TEST(j["warnings"].empty());
+    BOOST_TEST(j["outputs"]["restitution_error_bound"].get<double>() < 0.01);
+    fs::remove_all(base);
+}

@@ -445,6 +445,13 @@ CaseInfo asperity_case_info() {
         const AsperityMeasurement m = run_asperity_dem(s, ctl);
         CaseResult r = to_case_result("dem", m);
         r.output("energy_balance_error", m.energy_balance_error);
+        // The run's own accuracy: the ledger's balance against the initial kinetic energy
+        // (the asperity.energy study shows it at 1e-4 at the default dt).
+        constexpr double balance_tolerance = 0.01;
+        if (m.energy_balance_error > balance_tolerance)
+            r.warnings.push_back("the energy ledger is off by " + fmt(m.energy_balance_error) +
+                                 " of the initial kinetic energy, above " + fmt(balance_tolerance) +
+                                 ": lower dt");
         r.output("time_step", s.dt);
         r.output("stable_time_step", s.stable_dt);
         r.output("steps", double(m.steps));

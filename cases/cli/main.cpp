@@ -79,6 +79,8 @@ int run_case(const std::vector<std::string>& args, bool oracle) {
     });
     write_result(folder.path(), info.name, params, result);
     folder.commit();
+    for (const auto& w : result.warnings)
+        std::cerr << "demefg: warning: " << w << "\n";
     std::cout << summary_text(info.name, params, result);
     return 0;
 }

@@ -22,6 +22,9 @@ struct CaseResult {
     /// The physical outcome where a case has several (restitution: "rebounds" or "rests on
     /// the base"); empty where there is one. A physical outcome is a result, not an error.
     std::string outcome;
+    /// The run's own error estimate above its documented tolerance, in words: printed on
+    /// stderr and listed in result.json ("warnings", empty when none).
+    std::vector<std::string> warnings;
     double wall_seconds = 0.0;
 
     void output(const std::string& name, std::optional<double> value) {

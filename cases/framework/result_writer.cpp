@@ -44,6 +44,7 @@ void write_result(const std::string& dir, const std::string& case_name, const Pa
         series[t.name] = t.name + ".csv";
     j["series"] = series;
     if (!result.outcome.empty()) j["outcome"] = result.outcome;
+    j["warnings"] = result.warnings;
     j["notes"] = result.notes;
     j["wall_seconds"] = result.wall_seconds;
     // Series first, result.json last: a result.json on disk means the run completed.
@@ -69,6 +70,8 @@ std::string summary_text(const std::string& case_name, const Parameters& params,
         std::snprintf(buf, sizeof buf, "%.10g", *value);
         out << "    " << name << " = " << buf << "\n";
     }
+    for (const auto& w : result.warnings)
+        out << "  WARNING: " << w << "\n";
     for (const auto& n : result.notes)
         out << "  note: " << n << "\n";
     char buf[64];

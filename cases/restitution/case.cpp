@@ -31,6 +31,8 @@
 // ============================================================================================
 #include "cases/restitution/case.hpp"
 
+#include "cases/restitution/error_model.hpp"
+
 #include "oracles/contact/contact_ode.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
@@ -322,6 +324,29 @@ CaseResult to_case_result(const std::string& engine, const RestitutionMeasuremen
     return r;
 }
 
+// The run's own accuracy: the first-order error bound of e (viscous dashpot; the studies
+// use the same bound as their acceptance band) and the ledger's energy balance, each
+// reported, and warned about above restitution_warning_tolerance. The stability guard alone
+// is no accuracy guard: dt_fraction 0.5 is stable and gives e = 0.547 for 0.729.
+void warn_about_accuracy(const RestitutionSetup& s, const Parameters& p,
+                         const RestitutionMeasurement& m, CaseResult& r) {
+    if (s.dashpot == DashpotModel::viscous) {
+        const double bound =
+            restitution_error_bound(s.damping_ratio, m.restitution_coefficient,
+                                    p.number("dt_fraction"), s.spring == SpringModel::hertz);
+        r.output("restitution_error_bound", bound);
+        if (bound > restitution_warning_tolerance)
+            r.warnings.push_back("the error bound of restitution_coefficient at dt_fraction = " +
+                                 p.text("dt_fraction") + " is " + fmt(bound) + ", above " +
+                                 fmt(restitution_warning_tolerance) +
+                                 ": lower dt_fraction for a number you can trust");
+    }
+    if (m.energy_balance_error && *m.energy_balance_error > restitution_warning_tolerance)
+        r.warnings.push_back("the energy ledger is off by " + fmt(*m.energy_balance_error) +
+                             " of the impact energy, above " + fmt(restitution_warning_tolerance) +
+                             ": lower dt_fraction");
+}
+
 // A bead that cannot leave the base (its energy relative to the touch point is used up while
 // gravity holds it in contact) is a physical outcome: e = 0 and rebound height 0, the
 // contact never ends, so its duration and peaks are not given.
@@ -355,6 +380,7 @@ CaseInfo restitution_case_info() {
             return at_rest("dem", e.what());
         }
         CaseResult r = to_case_result("dem", m);
+        warn_about_accuracy(s, p, m, r);
         r.output("time_step", s.dt);
         r.output("stable_time_step", s.stable_dt);
         r.output("steps", double(m.steps));

@@ -6,6 +6,7 @@
 #include "cases/framework/settings.hpp"
 #include "cases/framework/study.hpp"
 #include "cases/restitution/case.hpp"
+#include "cases/restitution/error_model.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -76,30 +77,6 @@ inline std::vector<Material> materials(bool hertz) {
 /// r = 5 mm, g = 9.81 m/s^2): the studies that run without gravity start the bead at this speed.
 inline double thesis_drop_impact_speed() {
     return restitution_setup(restitution_parameters()).impact_speed;
-}
-
-/// Hertz's elastic contact duration in units of delta_max / V: t_c = 2 integral_0^1 dx /
-/// sqrt(1 - x^(5/2)) delta_max / V = 2 sqrt(pi) Gamma(7/5) / Gamma(9/10) delta_max / V
-/// = 2.943275 delta_max / V, in closed form (oracles/contact/restitution_closed_form.cpp
-/// computes the same integral by quadrature for the Hertz impact oracle).
-inline double hertz_duration_factor() {
-    return 2.0 * std::sqrt(std::numbers::pi) * std::tgamma(1.4) / std::tgamma(0.9);
-}
-
-/// omega dt per unit dt_fraction: pi for the linear spring (dt = f pi sqrt(m/k)); for Hertz
-/// the tangent frequency at the elastic peak overlap, sqrt(1.5 k_H delta_max^(1/2) / m) =
-/// sqrt(15/8) V / delta_max (from (1/2) m V^2 = (2/5) k_H delta_max^(5/2)), times the Hertz
-/// duration hertz_duration_factor() delta_max / V: sqrt(15/8) * 2.943275 = 4.0302.
-inline double omega_dt_per_fraction(bool hertz) {
-    return hertz ? std::sqrt(15.0 / 8.0) * hertz_duration_factor() : std::numbers::pi;
-}
-
-/// Error bound of the restitution coefficient at dt_fraction f: the lagged dashpot (a
-/// first-order term zeta omega dt on both the approach and the rebound, e + 1) and the
-/// sampling of the spring at the touch and the end of contact ((omega dt)^2).
-inline double restitution_error_bound(double zeta, double e, double f, bool hertz) {
-    const double w = omega_dt_per_fraction(hertz) * f;
-    return zeta * w * (1.0 + e) + w * w;
 }
 
 } // namespace demefg::cases::restitution_tools
