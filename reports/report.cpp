@@ -16,9 +16,8 @@ namespace demefg::reports {
 
 using namespace demefg::cases;
 
-namespace {
+namespace {} // namespace
 
-// A table cell's text with the markdown column separator escaped.
 std::string escaped(const std::string& text) {
     std::string out;
     for (char ch : text) {
@@ -27,6 +26,8 @@ std::string escaped(const std::string& text) {
     }
     return out;
 }
+
+namespace {
 
 std::string markdown_cell(const Cell& c) {
     if (const double* d = std::get_if<double>(&c)) {
@@ -119,6 +120,7 @@ std::string render_study(const Study& study, const std::string& dir) {
 bool write_report(const ReportOptions& options) {
     namespace fs = std::filesystem;
     const std::vector<const StudyInfo*> studies = matching_studies(options.filter);
+    const bool full_report = options.filter == ".*"; // then also the tests' requirements
     // Everything goes to a staging folder swapped in at the end: an interrupted report leaves
     // the previous one, markdown and data, whole.
     StagedDirectory out(options.out_dir);
@@ -155,17 +157,14 @@ bool write_report(const ReportOptions& options) {
        << "| BLAS | `" << DEMEFG_BLAS_LIBRARY << "` |\n"
        << "| sweep | " << (options.quick ? "quick" : "full") << " |\n"
        << "| studies | " << studies.size() << " of " << all_studies().size()
-       << (options.filter == ".*" ? std::string() : ", --filter '" + escaped(options.filter) + "'")
-       << " |\n"
+       << (full_report ? std::string() : ", --filter '" + escaped(options.filter) + "'") << " |\n"
        << "| total study time | " << markdown_cell(total) << " s |\n"
        << "| verdict | " << (all_passed ? "all studies pass" : "**some studies fail**") << " |\n\n"
        << "Wall times are of this machine and are the only numbers that change between runs.\n\n"
        << "## Contents\n\n"
        << contents.str()
-       << (options.filter == ".*" ? "- [What the tests require](#what-the-tests-require)\n" : "")
-       << "\n"
-       << body.str() << (options.filter == ".*" ? render_test_requirements() : std::string())
-       << errata();
+       << (full_report ? "- [What the tests require](#what-the-tests-require)\n" : "") << "\n"
+       << body.str() << (full_report ? render_test_requirements() : std::string()) << errata();
     write_file_atomically((fs::path(out.path()) / "verification.md").string(), md.str());
     out.commit();
     const std::string path = (fs::path(options.out_dir) / "verification.md").string();

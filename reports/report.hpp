@@ -24,6 +24,9 @@ bool write_report(const ReportOptions& options);
 /// Render one study as markdown and write its CSV and figures under `dir`.
 std::string render_study(const cases::Study& study, const std::string& dir);
 
+/// `text` for a markdown table cell: the column separator '|' escaped.
+std::string escaped(const std::string& text);
+
 /// The section listing every test program's tests with their Boost.Test descriptions.
 std::string render_test_requirements();
 

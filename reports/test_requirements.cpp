@@ -53,8 +53,8 @@ std::vector<ListedTest> parse_listing(const std::string& listing) {
         const std::size_t colon = l.find(": ", indent);
         const std::string description = colon == std::string::npos ? "" : l.substr(colon + 2);
         suites.resize(std::min(suites.size(), level));
-        const bool is_suite = i + 1 < lines.size() &&
-                              lines[i + 1].find_first_not_of(' ') / 4 > level;
+        const bool is_suite =
+            i + 1 < lines.size() && lines[i + 1].find_first_not_of(' ') / 4 > level;
         if (is_suite) {
             suites.push_back(name);
             continue;
@@ -65,15 +65,6 @@ std::vector<ListedTest> parse_listing(const std::string& listing) {
         tests.push_back({path + name, description});
     }
     return tests;
-}
-
-std::string escaped_cell(const std::string& text) {
-    std::string out;
-    for (char ch : text) {
-        if (ch == '|') out += '\\';
-        out += ch;
-    }
-    return out;
 }
 
 } // namespace
@@ -94,8 +85,7 @@ std::string render_test_requirements() {
         md << "| Test | Requirement |\n|---|---|\n";
         for (const ListedTest& t : parse_listing(listing_of(p.path))) {
             md << "| `" << t.path << "` | "
-               << (t.description.empty() ? "**no description**" : escaped_cell(t.description))
-               << " |\n";
+               << (t.description.empty() ? "**no description**" : escaped(t.description)) << " |\n";
             ++total;
             undescribed += t.description.empty();
         }

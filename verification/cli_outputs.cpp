@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "verification/support/cli_runner.hpp"
+#include "verification/support/scratch.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,13 +24,7 @@ using demefg::verification::run_demefg_as_given;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path p =
-        fs::temp_directory_path() / ("demefg_outputs_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
+const auto scratch = demefg::verification::scratch_folder;
 
 nlohmann::json read_json(const fs::path& p) {
     std::ifstream in(p);

@@ -87,7 +87,8 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(within(hertz_stiffness_pfc(G, nu, hertz_radius_pfc(R, R)),
                       4.0 / 3.0 * e_star * std::sqrt(r_star), 1e-14));
     // The formula is written twice on purpose, once on each side of the oracle wall: the two
-    // agree to round-off for unlike balls and against a wall.
+    // agree to round-off for unlike balls and against a wall (a handful of products and one
+    // square root, each within half an ulp: 1e-15 relative allows ~4 ulps either way).
     for (const auto& [g, v, r1, r2] :
          {std::tuple{3e7, 0.5, 0.005, 0.005}, std::tuple{3e10, 0.3, 0.002, 0.007},
           std::tuple{1e11, -0.5, 0.3, rigid}}) {

@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "verification/support/checks.hpp"
+#include "verification/support/scratch.hpp"
 
 #include "cases/framework/atomic_files.hpp"
 #include "cases/framework/case_registry.hpp"
@@ -29,21 +30,8 @@ using namespace demefg::cases;
 
 namespace {
 
-std::string read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// A fresh, empty scratch folder for one test.
-fs::path scratch(const std::string& name) {
-    const fs::path p =
-        fs::temp_directory_path() / ("demefg_framework_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
+using demefg::verification::read_text;
+const auto scratch = demefg::verification::scratch_folder;
 
 // The previous report: a markdown file and a data file.
 void write_old_report(const fs::path& dir) {
@@ -74,25 +62,25 @@ BOOST_AUTO_TEST_CASE(
     }
     int status = 0;
     ::waitpid(child, &status, 0);
-    BOOST_TEST(read(report / "verification.md") == "old report\n");
-    BOOST_TEST(read(report / "data" / "a.csv") == "old data\n");
+    BOOST_TEST(read_text(report / "verification.md") == "old report\n");
+    BOOST_TEST(read_text(report / "data" / "a.csv") == "old data\n");
     BOOST_TEST(!fs::exists(report / "data" / "b.csv"));
     BOOST_TEST(fs::exists(base / "report.incomplete")); // what the dead run left
     {
         StagedDirectory out(report.string()); // the next run
         BOOST_TEST(fs::is_empty(out.path())); // the stale staging folder is gone
         write_file_atomically((fs::path(out.path()) / "verification.md").string(), "new\n");
-        BOOST_TEST(read(report / "verification.md") == "old report\n"); // not yet
+        BOOST_TEST(read_text(report / "verification.md") == "old report\n"); // not yet
         out.commit();
     }
-    BOOST_TEST(read(report / "verification.md") == "new\n");
+    BOOST_TEST(read_text(report / "verification.md") == "new\n");
     BOOST_TEST(!fs::exists(report / "data")); // no stale file of the old report survives
     BOOST_TEST(!fs::exists(base / "report.incomplete"));
     {
         StagedDirectory abandoned(report.string()); // destroyed without commit
         write_file_atomically((fs::path(abandoned.path()) / "verification.md").string(), "x\n");
     }
-    BOOST_TEST(read(report / "verification.md") == "new\n");
+    BOOST_TEST(read_text(report / "verification.md") == "new\n");
     BOOST_TEST(!fs::exists(base / "report.incomplete"));
     fs::remove_all(base);
 }
@@ -122,19 +110,27 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_CASE(
-    every_study_is_registered_once_with_a_summary,
+    the_runner_stamps_what_the_registry_says_and_filters_by_id,
     *boost::unit_test::description(
-        "the study ids of cases/registry.cmake are unique, each has a summary, and find_study "
-        "returns each by its id; an unknown id is refused naming the known ones.")) {
-    std::set<std::string> ids;
-    for (const StudyInfo& s : all_studies()) {
-        BOOST_TEST(ids.insert(s.id).second, "registered twice: " << s.id);
-        BOOST_TEST(std::string(s.summary).size() > 10u, s.id << " has no summary");
-        BOOST_TEST(&find_study(s.id) == &s);
-    }
-    BOOST_TEST(ids.size() == all_studies().size());
-    demefg::verification::rejects<UsageError>([] { find_study("no.such.study"); },
-                                              {"no.such.study", all_studies().front().id});
+        "run_study stamps the registered id and summary and the wall time into the study it "
+        "returns (the study sets none of them); matching_studies selects by a POSIX regular "
+        "expression on the ids and refuses an invalid one or one that matches none; an unknown "
+        "id is refused naming the known ones. (Duplicate ids are refused at configure time.)")) {
+    const StudyInfo& info = find_study("efg.point_load"); // the cheapest study, ~1 ms
+    const Study s = run_study(info, StudyOptions{});
+    BOOST_TEST(s.id == "efg.point_load");
+    BOOST_TEST(s.summary == info.summary);
+    BOOST_TEST(s.wall_seconds > 0.0);
+    BOOST_TEST(std::string(info.summary).size() > 10u);
+    const auto efg = matching_studies("^efg\\.cantilever\\.");
+    BOOST_TEST(efg.size() == 5u);
+    for (const StudyInfo* e : efg)
+        BOOST_TEST(std::string(e->id).rfind("efg.cantilever.", 0) == 0u);
+    using demefg::verification::rejects;
+    rejects<UsageError>([] { matching_studies("("); }, {"--filter", "regular expression"});
+    rejects<UsageError>([] { matching_studies("^nothing$"); }, {"matches no study"});
+    rejects<UsageError>([] { find_study("no.such.study"); },
+                        {"no.such.study", all_studies().front().id});
 }
 
 BOOST_AUTO_TEST_CASE(

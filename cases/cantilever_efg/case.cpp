@@ -196,19 +196,18 @@ CantileverSetup cantilever_setup(const Parameters& p) {
     b.load = p.number("load");
     b.nodes_x = integer_parameter(p, "nodes_x", "the integers in [2, 1e+05]");
     b.nodes_y = integer_parameter(p, "nodes_y", "the integers in [2, 1e+05]");
-    // The smallest geometric quantity the kernel forms: a background cell's area, and the
-    // beam's second moment t D^3 / 12 (the stiffness scale).
+    // The scales the kernel forms, checked before it does: a background cell's area, the
+    // bending stiffness E t D^3 / 12 and the tip deflection P L^3 / (3 E I) it gives.
     require_positive(p, "a cell area L D / ((nodes_x - 1)(nodes_y - 1))",
                      b.length / (b.nodes_x - 1) * (b.depth / (b.nodes_y - 1)), "m^2",
                      {"length", "depth", "nodes_x", "nodes_y"});
-    require_positive(
-        p, "the tip deflection scale P L^3 / (3 E t D^3 / 12)",
-        p.number("load") * b.length * b.length * b.length /
-            (3.0 * b.youngs_modulus * b.thickness * b.depth * b.depth * b.depth / 12.0),
-        "m", {"load", "length", "youngs_modulus", "thickness", "depth"});
-    require_positive(p, "the bending stiffness E t D^3 / 12",
-                     b.youngs_modulus * b.thickness * b.depth * b.depth * b.depth / 12.0, "N m^2",
+    const double bending_stiffness =
+        b.youngs_modulus * b.thickness * b.depth * b.depth * b.depth / 12.0;
+    require_positive(p, "the bending stiffness E t D^3 / 12", bending_stiffness, "N m^2",
                      {"youngs_modulus", "thickness", "depth"});
+    require_positive(p, "the tip deflection scale P L^3 / (3 E t D^3 / 12)",
+                     b.load * b.length * b.length * b.length / (3.0 * bending_stiffness), "m",
+                     {"load", "length", "youngs_modulus", "thickness", "depth"});
     b.gauss_order = integer_parameter(p, "gauss_order", "the integers in [1, 64]");
     b.d_max = p.number("d_max");
     // The cost, before any work: K has one block per pair of nodes whose supports overlap,

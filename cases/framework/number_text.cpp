@@ -1,6 +1,5 @@
 #include "cases/framework/number_text.hpp"
 
-#include <cerrno>
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
@@ -55,9 +54,7 @@ ParsedNumber parse_decimal(const std::string& text) {
         r.problem = "is not a decimal number";
         return r;
     }
-    errno = 0;
-    char* end = nullptr;
-    const double x = std::strtod(text.c_str(), &end); // grammar checked: strtod reads it all
+    const double x = std::strtod(text.c_str(), nullptr); // grammar checked: strtod reads it all
     if (std::isinf(x)) {
         r.problem = "overflows a double (largest 1.8e308)";
         return r;

@@ -2,11 +2,9 @@
 
 #include "cases/framework/number_text.hpp"
 
-#include <cerrno>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 namespace demefg::cases {
@@ -74,6 +72,15 @@ ParameterSpec ParameterSpec::unless(std::string other) const {
     return s;
 }
 
+namespace {
+
+// "(0, inf) m": a spec's allowed range with its unit, for every message that quotes it.
+std::string allowed_range(const ParameterSpec& s) {
+    return s.range.describe() + (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit);
+}
+
+} // namespace
+
 void require_positive(const Parameters& p, const std::string& quantity, double value,
                       const std::string& unit, const std::vector<std::string>& from) {
     if (std::isfinite(value) && value >= DBL_MIN) return;
@@ -137,10 +144,8 @@ void Parameters::set(const std::string& name, const std::string& value) {
     const ParsedNumber parsed = parse_decimal(value);
     if (!parsed.ok)
         throw UsageError("parameter " + name + " = '" + value + "' " + parsed.problem +
-                         " (allowed range " + s.range.describe() +
-                         (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit) + ")");
-    const double x = parsed.value;
-    store_number(s, x, value);
+                         " (allowed range " + allowed_range(s) + ")");
+    store_number(s, parsed.value, value);
 }
 
 void Parameters::set(const std::string& name, double value) {
@@ -149,15 +154,14 @@ void Parameters::set(const std::string& name, double value) {
         throw UsageError("parameter " + name + " is a choice, not a number: set it as text");
     if (!std::isfinite(value))
         throw UsageError("parameter " + name + " = " + format_number(value) +
-                         " is not a finite number (allowed range " + s.range.describe() + ")");
+                         " is not a finite number (allowed range " + allowed_range(s) + ")");
     store_number(s, value, format_number(value));
 }
 
 void Parameters::store_number(const ParameterSpec& s, double x, const std::string& as_given) {
     if (!s.range.contains(x))
         throw UsageError("parameter " + s.name + " = " + as_given +
-                         " is outside its allowed range " + s.range.describe() +
-                         (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));
+                         " is outside its allowed range " + allowed_range(s));
     numbers_[s.name] = x;
     given_[s.name] = true;
 }

@@ -149,9 +149,6 @@ RestitutionSetup restitution_setup(const Parameters& p) {
 
     s.spring = p.choice("model") == "hertz" ? SpringModel::hertz : SpringModel::linear;
     if (s.spring == SpringModel::linear) {
-        if (p.given("normal_stiffness") && p.given("effective_modulus"))
-            throw UsageError("parameters normal_stiffness and effective_modulus are both set: "
-                             "give one of them");
         if (auto k = p.optional_number("normal_stiffness"))
             s.stiffness = *k;
         else // PFC deformability against a wall: L = r, A = pi r^2 (3D) or 2 r t (2D).
