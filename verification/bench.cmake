@@ -1,3 +1,4 @@
 # Benchmarks: label bench only, excluded from the default test command (ctest -LE bench).
 demefg_add_test(bench_restitution SOURCES bench_restitution.cpp LABELS bench LIBS demefg_cases)
 demefg_add_test(bench_contact_ode SOURCES bench_contact_ode.cpp LABELS bench LIBS demefg_cases)
+demefg_add_test(bench_packing SOURCES bench_packing.cpp LABELS bench LIBS demefg_core)

@@ -1,13 +1,13 @@
 // Benchmark (label bench; never run by default): the cost of one restitution run and of one
 // contact step, and the saving of each thing a scene can skip — the dashpot of an elastic
-// contact (NoDashpot instead of a zero-ratio viscous dashpot), the energy ledger, the
+// contact (damping::None instead of a zero-ratio viscous dashpot), the energy ledger, the
 // stability guard. Prints a table; asserts nothing about time.
 #define BOOST_TEST_MODULE bench_restitution
 #include <boost/test/unit_test.hpp>
 
 #include "cases/restitution/case.hpp"
 
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 
 #include <chrono>
@@ -27,20 +27,24 @@ template <class F> double seconds_per_call(F&& f, int repetitions) {
            repetitions;
 }
 
-// A sphere pressed on a plane for `steps` steps (the contact stays closed).
-template <class Law> double seconds_per_step(const Law& law, bool energy, bool guard) {
+// A sphere pressed on a rigid plane for `steps` steps (the contact stays closed); the
+// sphere's material gives the contact k = `stiffness` and zeta = 0 (for a viscous model).
+template <class Model> double seconds_per_step(double stiffness, bool energy, bool guard) {
     const long steps = 200000;
     return seconds_per_call(
                [&] {
                    dem::Scene<3> scene;
+                   dem::Material bead, plane; // the plane rigid
+                   bead.normal_stiffness = stiffness;
+                   scene.materials = {bead, plane};
                    scene.gravity = Vec<3>(0, 0, -9.81);
                    scene.particles.add(Vec<3>(0, 0, 0.005 - 1e-6), Vec<3>::Zero(), 0.005, 1.36e-3);
-                   scene.planes.push_back({Vec<3>::Zero(), Vec<3>::UnitZ()});
+                   scene.add_plane(Vec<3>::Zero(), Vec<3>::UnitZ(), Vec<3>::Zero(), 1);
                    dem::SolverOptions o;
                    o.dt = 1e-6;
                    o.track_energy = energy;
                    o.stability_guard = guard;
-                   dem::Solver<3, Law> solver(scene, law, o);
+                   dem::Solver<3, Model> solver(scene, Model{}, o);
                    for (long n = 0; n < steps; ++n)
                        solver.step();
                },
@@ -67,14 +71,13 @@ BOOST_AUTO_TEST_CASE(restitution_run_and_step_costs) {
                     (std::string("oracle ODE, ") + model + ", rtol 1e-12").c_str(), 1e6 * ode);
     }
     using namespace dem;
-    using Elastic = NormalLaw<LinearSpring, NoDashpot>;
-    using Viscous = NormalLaw<LinearSpring, ViscousDashpot>;
+    using Elastic = ContactModel<normal::Hooke, damping::None>;
+    using Viscous = ContactModel<normal::Hooke, damping::Viscous>;
     const double k = 1.57e5;
-    const double with_dashpot =
-        seconds_per_step(Viscous{{k}, {0.0}, TensionPolicy::full}, true, true);
-    const double no_dashpot = seconds_per_step(Elastic{{k}, {}, TensionPolicy::full}, true, true);
-    const double no_energy = seconds_per_step(Elastic{{k}, {}, TensionPolicy::full}, false, true);
-    const double no_guard = seconds_per_step(Elastic{{k}, {}, TensionPolicy::full}, false, false);
+    const double with_dashpot = seconds_per_step<Viscous>(k, true, true);
+    const double no_dashpot = seconds_per_step<Elastic>(k, true, true);
+    const double no_energy = seconds_per_step<Elastic>(k, false, true);
+    const double no_guard = seconds_per_step<Elastic>(k, false, false);
     std::printf("%-48s %9.2f ns\n", "step, viscous dashpot zeta = 0, ledger, guard",
                 1e9 * with_dashpot);
     std::printf("%-48s %9.2f ns\n", "step, no dashpot (elastic skip), ledger, guard",

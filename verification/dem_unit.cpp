@@ -5,8 +5,8 @@
 
 #include "verification/support/checks.hpp"
 
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/contact_parameters.hpp"
-#include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "geometry/narrow_phase.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
@@ -24,17 +24,20 @@ BOOST_AUTO_TEST_CASE(
     *boost::unit_test::description(
         "the Hertz strain energy is the potential of the Hertz force, and the tangent stiffness "
         "its derivative (central differences, step 1e-6 delta: truncation ~1e-12).")) {
-    const HertzSpring h{3.7e9};
+    using H = normal::Hertz;
+    const H::Pair h{3.7e9};
     for (double delta : {1e-7, 1e-5, 3e-4}) {
         const double s = 1e-6 * delta;
-        const double dU = (h.strain_energy(delta + s) - h.strain_energy(delta - s)) / (2 * s);
-        const double dF = (h.force(delta + s) - h.force(delta - s)) / (2 * s);
-        BOOST_TEST(within(dU, h.force(delta), 1e-8));
-        BOOST_TEST(within(dF, h.tangent_stiffness(delta), 1e-8));
-        BOOST_TEST(within(h.secant_stiffness(delta) * delta, h.force(delta), 1e-14));
+        const double dU =
+            (H::strain_energy(h, delta + s) - H::strain_energy(h, delta - s)) / (2 * s);
+        const double dF = (H::force(h, delta + s) - H::force(h, delta - s)) / (2 * s);
+        BOOST_TEST(within(dU, H::force(h, delta), 1e-8));
+        BOOST_TEST(within(dF, H::tangent_stiffness(h, delta), 1e-8));
+        BOOST_TEST(within(H::secant_stiffness(h, delta) * delta, H::force(h, delta), 1e-14));
     }
-    const LinearSpring l{1.5e5};
-    BOOST_TEST(within(l.strain_energy(2e-4), 0.5 * l.force(2e-4) * 2e-4, 1e-15));
+    using L = normal::Hooke;
+    const L::Pair l{1.5e5};
+    BOOST_TEST(within(L::strain_energy(l, 2e-4), 0.5 * L::force(l, 2e-4) * 2e-4, 1e-15));
 }
 
 BOOST_AUTO_TEST_CASE(
@@ -42,33 +45,55 @@ BOOST_AUTO_TEST_CASE(
     *boost::unit_test::description(
         "the viscous dashpot on a Hertz spring is Tsuji's alpha sqrt(m k_H) delta^(1/4) with alpha "
         "= sqrt(6) beta (tangent stiffness) or 2 beta (secant).")) {
-    const HertzSpring h{2.0e8};
+    using H = normal::Hertz;
+    const H::Pair h{2.0e8};
     const double m = 1.3e-3, beta = 0.37, delta = 4e-5;
     const double tsuji = std::sqrt(m * h.hertz_stiffness) * std::pow(delta, 0.25);
-    const ViscousDashpot tangent{beta, DashpotStiffness::tangent};
-    const ViscousDashpot secant{beta, DashpotStiffness::secant};
-    BOOST_TEST(within(tangent.coefficient(h, delta, m), std::sqrt(6.0) * beta * tsuji, 1e-14));
-    BOOST_TEST(within(secant.coefficient(h, delta, m), 2.0 * beta * tsuji, 1e-14));
-    const StiffnessProportionalDashpot sp{1e-5};
-    BOOST_TEST(within(sp.coefficient(h, delta, m), 1e-5 * h.tangent_stiffness(delta), 1e-15));
+    damping::Viscous tangent, secant;
+    tangent.stiffness_seen = damping::DashpotStiffness::tangent;
+    secant.stiffness_seen = damping::DashpotStiffness::secant;
+    const damping::Viscous::Pair zeta{beta};
+    BOOST_TEST(
+        within(tangent.coefficient<H>(zeta, h, delta, m), std::sqrt(6.0) * beta * tsuji, 1e-14));
+    BOOST_TEST(within(secant.coefficient<H>(zeta, h, delta, m), 2.0 * beta * tsuji, 1e-14));
+    const damping::StiffnessProportional sp;
+    const damping::StiffnessProportional::Pair sp_beta{1e-5};
+    BOOST_TEST(within(sp.coefficient<H>(sp_beta, h, delta, m),
+                      1e-5 * H::tangent_stiffness(h, delta), 1e-15));
 }
 
 BOOST_AUTO_TEST_CASE(
     no_tension_clips_the_total_force_at_zero,
     *boost::unit_test::description("`no_tension` clips the total force at zero by reducing the "
                                    "dashpot part; `full` lets the dashpot pull.")) {
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
-    const Law full{{1e5}, {0.5}, TensionPolicy::full};
-    const Law clipped{{1e5}, {0.5}, TensionPolicy::no_tension};
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
+    Model full, clipped;
+    full.tension = TensionPolicy::full;
+    clipped.tension = TensionPolicy::no_tension;
     const double m = 1e-3, delta = 1e-6, separating = -5.0;
-    const NormalForce f = full.evaluate(delta, separating, m);
-    const NormalForce c = clipped.evaluate(delta, separating, m);
+    // k = 1e5 N/m, zeta = 0.5, m_c = m: the pair parameters the model would build.
+    Model::Pair pair;
+    pair.effective_mass = m;
+    pair.normal = {1e5};
+    pair.damping = {0.5};
+    auto evaluate = [&](const Model& model, double overlap_rate) {
+        ContactKinematics<3> k;
+        k.overlap = delta;
+        k.normal = Vec<3>::UnitZ();
+        k.relative_velocity = -overlap_rate * k.normal;
+        k.overlap_rate = overlap_rate;
+        k.dt = 1e-6;
+        Model::History<3> history;
+        return model.evaluate(k, pair, history).normal;
+    };
+    const NormalForce f = evaluate(full, separating);
+    const NormalForce c = evaluate(clipped, separating);
     BOOST_TEST(f.total < 0.0);
     BOOST_TEST(c.total == 0.0);
     BOOST_TEST(c.dashpot == -c.spring);
     BOOST_TEST(c.spring == f.spring);
-    const NormalForce approaching = clipped.evaluate(delta, 5.0, m);
-    BOOST_TEST(approaching.total == full.evaluate(delta, 5.0, m).total);
+    const NormalForce approaching = evaluate(clipped, 5.0);
+    BOOST_TEST(approaching.total == evaluate(full, 5.0).total);
 }
 
 BOOST_AUTO_TEST_CASE(
@@ -147,11 +172,14 @@ BOOST_AUTO_TEST_CASE(free_flight_under_gravity_is_exact,
                          "g t^2 / 2 to round-off (1e-12 of the 1 m scale after 1000 steps).")) {
     Scene<3> scene;
     scene.gravity = Vec<3>(0, 0, -9.81);
+    Material grain;
+    grain.normal_stiffness = 1e5;
+    scene.materials = {grain};
     scene.particles.add(Vec<3>(0, 0, 1.0), Vec<3>(0.3, 0, 2.0), 0.01, 1e-3);
     SolverOptions o;
     o.dt = 1e-3;
-    using Law = NormalLaw<LinearSpring, NoDashpot>;
-    Solver<3, Law> solver(scene, Law{{1e5}, {}, TensionPolicy::full}, o);
+    using Model = ContactModel<normal::Hooke, damping::None>;
+    Solver<3, Model> solver(scene, Model{}, o);
     for (int n = 0; n < 1000; ++n)
         solver.step();
     const double t = solver.time();
@@ -167,19 +195,28 @@ BOOST_AUTO_TEST_CASE(
         "swaps their velocities (to the integrator's O(dt^2) accuracy, 1e-4 here).")) {
     Scene<3> scene;
     const double r = 0.005, m = 1.36e-3;
+    // Both spheres G = 3e10 Pa, nu = 0.3: the pair takes these (the mean of equal values) and
+    // R~ = hertz_radius_pfc(r, r).
+    Material grain;
+    grain.shear_modulus = 3e10;
+    grain.poisson_ratio = 0.3;
+    scene.materials = {grain};
     scene.particles.add(Vec<3>(-0.0051, 0, 0), Vec<3>(1.0, 0, 0), r, m);
     scene.particles.add(Vec<3>(0.0051, 0, 0), Vec<3>(-0.5, 0, 0), r, m);
-    using Law = NormalLaw<HertzSpring, NoDashpot>;
+    using Model = ContactModel<normal::Hertz, damping::None>;
     const double kH = hertz_stiffness_pfc(3e10, 0.3, hertz_radius_pfc(r, r));
     SolverOptions o;
     o.dt = 1e-8;
-    Solver<3, Law> solver(scene, Law{{kH}, {}, TensionPolicy::full}, o);
-    bool touched = false;
+    Solver<3, Model> solver(scene, Model{}, o);
+    bool touched = false, same_stiffness = true;
     for (int n = 0; n < 200000 && !(touched && solver.contacts().empty()); ++n) {
         solver.step();
         touched = touched || !solver.contacts().empty();
+        for (const auto& c : solver.contacts())
+            same_stiffness = same_stiffness && c.pair.normal.hertz_stiffness == kH;
     }
     BOOST_TEST(touched);
+    BOOST_TEST(same_stiffness); // the contact's k_H is the one above
     const auto& v = scene.particles.velocity;
     BOOST_TEST(within(m * (v[0].x() + v[1].x()), m * 0.5, 1e-13));
     BOOST_TEST(within(v[0].x(), -0.5, 1e-4));
@@ -192,17 +229,23 @@ BOOST_AUTO_TEST_CASE(
         "fixed particles are not integrated, and a fixed partner acts as infinite mass.")) {
     Scene<2> scene;
     scene.gravity = Vec<2>(0, -9.81);
+    // One material for both discs: k = 2e6 N/m each, so the contact's series k is 1e6 N/m.
+    Material grain;
+    grain.normal_stiffness = 2e6;
+    grain.damping_ratio = 0.2;
+    scene.materials = {grain};
     scene.particles.add(Vec<2>(0, 0), Vec<2>(0, 0), 0.05, 10.0, true);
     scene.particles.add(Vec<2>(0, 0.0999), Vec<2>(0, -0.1), 0.05, 1.0);
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
     SolverOptions o;
     o.dt = 1e-5;
-    Solver<2, Law> solver(scene, Law{{1e6}, {0.2}, TensionPolicy::full}, o);
+    Solver<2, Model> solver(scene, Model{}, o);
     for (int n = 0; n < 100; ++n)
         solver.step();
     BOOST_TEST(scene.particles.position[0].norm() == 0.0);
     BOOST_TEST(solver.contacts().size() == 1u);
-    BOOST_TEST(solver.contacts()[0].effective_mass == 1.0);
+    BOOST_TEST(solver.contacts()[0].pair.effective_mass == 1.0);
+    BOOST_TEST(solver.contacts()[0].pair.normal.stiffness == 1e6);
 }
 
 BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact,
@@ -210,25 +253,29 @@ BOOST_AUTO_TEST_CASE(unstable_step_is_detected_with_step_and_contact,
                          "the guard stops a step above the contact's limit with the step, the "
                          "contact and the stable step; a non-positive dt is refused.")) {
     Scene<3> scene;
-    scene.particles.add(Vec<3>(0, 0, 0.0049), Vec<3>(0, 0, -1.0), 0.005, 1.36e-3);
-    scene.planes.push_back({Vec<3>::Zero(), Vec<3>::UnitZ()});
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
     const double k = 1.57e5, m = 1.36e-3, c = 2 * 0.3 * std::sqrt(k * m);
+    // The sphere's k against a rigid plane is the contact's k; both sides zeta = 0.3.
+    Material grain, plane;
+    grain.normal_stiffness = k;
+    grain.damping_ratio = plane.damping_ratio = 0.3;
+    scene.materials = {grain, plane};
+    scene.particles.add(Vec<3>(0, 0, 0.0049), Vec<3>(0, 0, -1.0), 0.005, m);
+    scene.add_plane(Vec<3>::Zero(), Vec<3>::UnitZ(), Vec<3>::Zero(), 1);
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
     SolverOptions o;
     o.dt = 1.01 * critical_time_step(k, c, m);
     try {
-        Solver<3, Law> solver(scene, Law{{k}, {0.3}, TensionPolicy::full}, o);
+        Solver<3, Model> solver(scene, Model{}, o);
         solver.step();
         BOOST_FAIL("an unstable step was taken");
     } catch (const InstabilityError& e) {
         BOOST_TEST(e.particle == 0);
-        BOOST_TEST(e.partner == 1); // plane 0, numbered after the one particle
+        BOOST_TEST(e.partner == 1); // wall 0 (the plane), numbered after the one particle
         BOOST_TEST(within(e.stable_dt, critical_time_step(k, c, m), 1e-12));
         BOOST_TEST(std::string(e.what()).find("stable limit") != std::string::npos);
     }
     o.dt = 0.0;
-    BOOST_CHECK_THROW((Solver<3, Law>(scene, Law{{k}, {0.3}, TensionPolicy::full}, o)),
-                      std::invalid_argument);
+    BOOST_CHECK_THROW((Solver<3, Model>(scene, Model{}, o)), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(
@@ -238,12 +285,15 @@ BOOST_AUTO_TEST_CASE(
         "the total balances to O(dt^2) (1e-6 of the work at dt = t_c/1000).")) {
     Scene<3> scene;
     const double r = 0.005, m = 1.36e-3, k = 1.57e5;
+    Material grain, plane; // the plane rigid: the contact's k is the sphere's
+    grain.normal_stiffness = k;
+    scene.materials = {grain, plane};
     scene.particles.add(Vec<3>(0, 0, r + 1e-5), Vec<3>::Zero(), r, m);
-    scene.planes.push_back({Vec<3>::Zero(), Vec<3>::UnitZ(), Vec<3>(0, 0, 0.5)});
-    using Law = NormalLaw<LinearSpring, NoDashpot>;
+    scene.add_plane(Vec<3>::Zero(), Vec<3>::UnitZ(), Vec<3>(0, 0, 0.5), 1);
+    using Model = ContactModel<normal::Hooke, damping::None>;
     SolverOptions o;
     o.dt = M_PI * std::sqrt(m / k) / 1000;
-    Solver<3, Law> solver(scene, Law{{k}, {}, TensionPolicy::full}, o);
+    Solver<3, Model> solver(scene, Model{}, o);
     solver.step();
     const double e0 = solver.energy().total();
     for (int n = 0; n < 3000; ++n)

@@ -5,7 +5,7 @@
 
 #include "verification/support/checks.hpp"
 
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 #include "geometry/broad_phase.hpp"
 
@@ -72,14 +72,19 @@ BOOST_AUTO_TEST_CASE(solver_refuses_a_scene_with_a_bad_particle,
                          "the solver refuses a scene with a bad particle at construction.")) {
     using namespace demefg::dem;
     Scene<3> scene;
+    // A valid material (k = 2e3 N/m per sphere, a pair's series k 1e3 N/m; zeta = 0), so only
+    // the bad particle can be refused.
+    Material grain;
+    grain.normal_stiffness = 2e3;
+    scene.materials = {grain};
     scene.particles.add(Vec<3>::Zero(), Vec<3>::Zero(), 1e-3, 1e-3);
     scene.particles.add(Vec<3>(not_a_number, 0, 0), Vec<3>::Zero(), 1e-3, 1e-3);
     SolverOptions o;
     o.dt = 1e-6;
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
     bool named = false;
     try {
-        Solver<3, Law> solver(scene, Law{{1e3}, {0.0}, TensionPolicy::full}, o);
+        Solver<3, Model> solver(scene, Model{}, o);
     } catch (const std::invalid_argument& e) {
         named = std::string(e.what()).find("particle 1") != std::string::npos;
     }

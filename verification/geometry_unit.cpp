@@ -4,11 +4,12 @@
 #include <boost/test/unit_test.hpp>
 
 #include "dem/contact_list.hpp"
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 #include "geometry/broad_phase.hpp"
 #include "geometry/narrow_phase.hpp"
 
+#include <algorithm>
 #include <random>
 
 using namespace demefg;
@@ -158,6 +159,10 @@ BOOST_AUTO_TEST_CASE(
         "is rebuilt only when a particle moved more than half the skin.")) {
     using namespace demefg::dem;
     Scene<2> scene;
+    // One material: k = 2e3 N/m per disc, so a pair's series k is 1e3 N/m; zeta = 0.
+    Material grain;
+    grain.normal_stiffness = 2e3;
+    scene.materials = {grain};
     // A slow disc pressed against a fixed one: the contact persists for many steps.
     scene.particles.add(Vec<2>(0.0, 0.0), Vec<2>::Zero(), 1e-3, 1e-3, true);
     scene.particles.add(Vec<2>(1.999e-3, 0.0), Vec<2>(-1e-3, 0.0), 1e-3, 1e-3);
@@ -166,8 +171,8 @@ BOOST_AUTO_TEST_CASE(
     SolverOptions o;
     o.dt = 1e-6;
     o.track_energy = false;
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
-    Solver<2, Law> solver(scene, Law{{1e3}, {0.0}, TensionPolicy::full}, o);
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
+    Solver<2, Model> solver(scene, Model{}, o);
     for (int n = 0; n < 50; ++n)
         solver.step();
     // The last step's force evaluation saw the pair for the 51st time (constructor + 50).
@@ -192,6 +197,12 @@ BOOST_AUTO_TEST_CASE(
     };
     auto run = [](double skin_fraction, BroadPhaseMethod method) {
         Scene<2> scene;
+        // One material for discs and walls: k = 2e6 N/m each, so every contact (disc-disc and
+        // disc-wall) has the series k = 1e6 N/m; zeta = 0.1.
+        Material grain;
+        grain.normal_stiffness = 2e6;
+        grain.damping_ratio = 0.1;
+        scene.materials = {grain};
         std::mt19937_64 rng(11);
         std::uniform_real_distribution<double> jitter(-2e-4, 2e-4), speed(-0.5, 0.5);
         const double r = 1e-3, m = particle_mass<2>(2600.0, r);
@@ -200,18 +211,18 @@ BOOST_AUTO_TEST_CASE(
                 scene.particles.add(
                     Vec<2>(3e-3 * (i + 1) + jitter(rng), 3e-3 * (j + 1) + jitter(rng)),
                     Vec<2>(speed(rng), speed(rng)), r, m, j == 0 && i % 3 == 0);
-        scene.planes.push_back({Vec<2>(0.0, 0.0), Vec<2>(0.0, 1.0)});
-        scene.planes.push_back({Vec<2>(0.0, 0.0), Vec<2>(1.0, 0.0)});
-        scene.planes.push_back({Vec<2>(0.063, 0.0), Vec<2>(-1.0, 0.0)});
-        scene.planes.push_back({Vec<2>(0.0, 0.033), Vec<2>(0.0, -1.0)});
+        scene.add_plane(Vec<2>(0.0, 0.0), Vec<2>(0.0, 1.0));
+        scene.add_plane(Vec<2>(0.0, 0.0), Vec<2>(1.0, 0.0));
+        scene.add_plane(Vec<2>(0.063, 0.0), Vec<2>(-1.0, 0.0));
+        scene.add_plane(Vec<2>(0.0, 0.033), Vec<2>(0.0, -1.0));
         scene.gravity = Vec<2>(0.0, -9.81);
         SolverOptions o;
         o.dt = 1e-5;
         o.skin_fraction = skin_fraction;
         o.broad_phase = method;
-        using Law = NormalLaw<LinearSpring, ViscousDashpot>;
+        using Model = ContactModel<normal::Hooke, damping::Viscous>;
         // k = 1e6 N/m: peak overlap v sqrt(m_c/k) ~ 0.1 mm at 1 m/s, dt_crit ~ 1e-4 s >> dt.
-        Solver<2, Law> solver(scene, Law{{1e6}, {0.1}, TensionPolicy::full}, o);
+        Solver<2, Model> solver(scene, Model{}, o);
         std::size_t contacts = 0;
         for (int n = 0; n < 3000; ++n) {
             solver.step();
@@ -236,30 +247,104 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_CASE(
-    carry_history_copies_surviving_pairs_and_zeroes_new_ones,
-    *boost::unit_test::description("carry_history copies the history of pairs present in both "
-                                   "lists, and starts new pairs from zero.")) {
+    contact_merge_carries_surviving_history_and_zeroes_new_contacts,
+    *boost::unit_test::description(
+        "the contact list order puts a particle's walls before its particle partners; from one "
+        "step to the next the solver's merge carries the history (shear spring, steps in "
+        "contact) of every contact present in both lists, starts new contacts from zero and "
+        "hands ended ones over with their last state.")) {
     using namespace demefg::dem;
-    ContactList<2> previous(3), current(3);
-    auto set = [](Contact<2>& c, int i, PartnerKind k, int j) {
-        c.particle = i;
-        c.kind = k;
-        c.partner = j;
+    using Model = ContactModel<normal::Hooke, damping::None, tangential::LinearHistory>;
+    // The list order (the merge relies on it): by particle, walls first, then partner index.
+    {
+        std::vector<Contact<2, Model>> keys(4);
+        auto set = [](Contact<2, Model>& c, int i, PartnerKind k, int j) {
+            c.particle = i;
+            c.kind = k;
+            c.partner = j;
+        };
+        set(keys[0], 0, PartnerKind::wall, 0);
+        set(keys[1], 0, PartnerKind::particle, 4);
+        set(keys[2], 1, PartnerKind::particle, 2);
+        set(keys[3], 2, PartnerKind::particle, 3);
+        for (std::size_t a = 0; a < keys.size(); ++a)
+            for (std::size_t b = 0; b < keys.size(); ++b)
+                BOOST_TEST(contact_before(keys[a], keys[b]) == (a < b));
+    }
+    // Discs so heavy (1e30 kg) that the contact forces change their velocities by less than
+    // round-off: each keeps its start velocity, so a contact's tangential relative velocity
+    // v_t is known and, on the plane y = 0 (normal exactly +y), its shear spring grows by
+    // exactly dt v_t a step (no rounding in the rotation into the tangent plane).
+    Scene<2> scene;
+    Material grain, floor;
+    grain.normal_stiffness = grain.shear_stiffness = 1e3;
+    grain.friction = floor.friction = 0.5; // the Coulomb cap mu N is never reached (below)
+    scene.materials = {grain, floor};
+    // At 1e-3 m/s and dt = 1e-6 s a disc moves 1e-9 m a step: the leaving disc (overlap
+    // 1.005e-7 m) lets go after 100 steps, the landing one (gap 5.05e-8 m) touches after 51.
+    // Their tangential speeds keep the shear force below mu N to the last (first) step of
+    // contact, where the overlap is 0.5e-9 m: k_t |u| <= 1e-7 N < mu k delta = 2.5e-7 N.
+    const double r = 1e-3, m = 1e30, overlap = 1e-4;
+    scene.particles.add(Vec<2>(0.00, r - overlap), Vec<2>(1e-3, 0.0), r, m);    // moves along
+    scene.particles.add(Vec<2>(0.01, r - 1.005e-7), Vec<2>(1e-6, 1e-3), r, m);  // leaves
+    scene.particles.add(Vec<2>(0.02, r + 5.05e-8), Vec<2>(-1e-4, -1e-3), r, m); // lands
+    // A pair moving side by side: in contact throughout, no tangential motion (zero spring).
+    scene.particles.add(Vec<2>(0.05, 0.05), Vec<2>(0.0, 1e-3), r, m);
+    scene.particles.add(Vec<2>(0.05 + 2 * r - overlap, 0.05), Vec<2>(0.0, 1e-3), r, m);
+    scene.add_plane(Vec<2>::Zero(), Vec<2>(0.0, 1.0), Vec<2>::Zero(), 1);
+    SolverOptions o;
+    o.dt = 1e-6;
+    o.track_energy = false;
+    Solver<2, Model> solver(scene, Model{}, o);
+    auto same_key = [](const auto& a, const auto& b) {
+        return !contact_before(a, b) && !contact_before(b, a);
     };
-    set(previous[0], 0, PartnerKind::plane, 0);
-    set(previous[1], 0, PartnerKind::particle, 4);
-    set(previous[2], 2, PartnerKind::particle, 3);
-    previous[1].shear_spring = Vec<2>(1e-6, 2e-6);
-    previous[1].steps_in_contact = 7;
-    set(current[0], 0, PartnerKind::particle, 4); // survives
-    set(current[1], 1, PartnerKind::particle, 2); // new
-    set(current[2], 2, PartnerKind::particle, 3); // survives, zero spring
-    carry_history(previous, current);
-    BOOST_TEST(current[0].shear_spring == Vec<2>(1e-6, 2e-6));
-    BOOST_TEST(current[0].steps_in_contact == 8);
-    BOOST_TEST(current[1].shear_spring.norm() == 0.0);
-    BOOST_TEST(current[1].steps_in_contact == 1);
-    BOOST_TEST(current[2].steps_in_contact == 1);
+    int carried = 0, opened = 0, ended = 0, carried_zero = 0;
+    for (int n = 0; n < 200; ++n) {
+        const ContactList<2, Model> previous = solver.contacts();
+        const std::vector<Vec<2>> v = scene.particles.velocity; // v^{n-1/2}, what step n sees
+        solver.step();
+        for (const auto& c : solver.contacts()) {
+            // The step's increment dt v_t of the shear spring.
+            Vec<2> v_rel = v[std::size_t(c.particle)];
+            if (c.kind == PartnerKind::particle) v_rel -= v[std::size_t(c.partner)];
+            const Vec<2> increment = o.dt * Vec<2>(v_rel - v_rel.dot(c.normal) * c.normal);
+            const auto before = std::find_if(previous.begin(), previous.end(),
+                                             [&](const auto& p) { return same_key(p, c); });
+            if (before != previous.end()) { // survives: carried, then advanced one step
+                BOOST_TEST(c.steps_in_contact == before->steps_in_contact + 1);
+                BOOST_TEST((c.history.tangential.spring ==
+                            Vec<2>(before->history.tangential.spring + increment)));
+                if (before->history.tangential.spring.norm() > 0.0)
+                    ++carried;
+                else
+                    ++carried_zero;
+            } else { // new: from a zero spring
+                BOOST_TEST(c.steps_in_contact == 1);
+                BOOST_TEST((c.history.tangential.spring == increment));
+                ++opened;
+            }
+        }
+        int ended_now = 0;
+        for (const auto& p : previous) {
+            const bool kept = std::any_of(solver.contacts().begin(), solver.contacts().end(),
+                                          [&](const auto& c) { return same_key(p, c); });
+            if (kept) continue;
+            ++ended;
+            ++ended_now;
+            const auto& gone = solver.ended_contacts();
+            const auto last = std::find_if(gone.begin(), gone.end(),
+                                           [&](const auto& c) { return same_key(p, c); });
+            BOOST_REQUIRE(last != gone.end());
+            BOOST_TEST(last->steps_in_contact == p.steps_in_contact);
+            BOOST_TEST((last->history.tangential.spring == p.history.tangential.spring));
+        }
+        BOOST_TEST(solver.ended_contacts().size() == std::size_t(ended_now));
+    }
+    BOOST_TEST(carried > 0);      // the sliding disc's spring, carried over
+    BOOST_TEST(carried_zero > 0); // the side-by-side pair: survives with a zero spring
+    BOOST_TEST(opened == 1);      // the landing disc
+    BOOST_TEST(ended == 1);       // the disc that leaves
 }
 
 BOOST_AUTO_TEST_CASE(

@@ -50,8 +50,8 @@
 #include "oracles/asperity/event_driven.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/contact_parameters.hpp"
-#include "dem/normal_law.hpp"
 #include "dem/solver.hpp"
 #include "dem/vtk_writer.hpp"
 
@@ -307,7 +307,7 @@ namespace {
 constexpr double rest_speed = 1e-3; // [m/s]
 constexpr double rest_hold = 0.2;   // [s]
 
-using Law = dem::NormalLaw<dem::HertzSpring, dem::ViscousDashpot>;
+using Model = dem::ContactModel<dem::normal::Hertz, dem::damping::Viscous>;
 
 } // namespace
 
@@ -318,23 +318,31 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     scene.gravity = Vec<2>(0.0, -s.gravity);
     const double x0 = s.base_radius;
     const double base_mass = dem::particle_mass<2>(s.density, s.base_radius);
+    // Material 0: the disc and the base discs (G, nu, zeta; a disc-base pair gets k_H from
+    // R~ of the two radii, s.hertz_stiffness). Material 1: the rigid substrate with the same
+    // zeta (a disc on it gets k_H from R~ = r).
+    dem::Material grain;
+    grain.shear_modulus = s.shear_modulus;
+    grain.poisson_ratio = s.poisson_ratio;
+    grain.damping_ratio = s.damping_ratio;
+    dem::Material substrate; // rigid
+    substrate.damping_ratio = s.damping_ratio;
+    scene.materials = {grain, substrate};
     scene.particles.add(Vec<2>(x0, s.radius + s.base_radius), Vec<2>(s.initial_velocity, 0.0),
                         s.radius, s.mass);
     for (int j = 0; j < s.base_count; ++j)
         scene.particles.add(Vec<2>(x0 + s.spacing * j, 0.0), Vec<2>::Zero(), s.base_radius,
                             base_mass, true);
     const double x_last = x0 + s.spacing * (s.base_count - 1);
-    // The substrate: reached only through gaps wide enough (gap_ratio large); it uses the
-    // base contact's k_H (one law for the scene), which only matters if it is reached.
-    scene.segments.push_back(
-        {Vec<2>(x0 - s.base_radius, 0.0), Vec<2>(x_last + s.base_radius, 0.0)});
+    // The substrate: reached only through gaps wide enough (gap_ratio large).
+    scene
+        .add_wall(
+            dem::SegmentWall(Vec<2>(x0 - s.base_radius, 0.0), Vec<2>(x_last + s.base_radius, 0.0)))
+        .material = 1;
 
     dem::SolverOptions options;
     options.dt = s.dt;
-    const Law law{dem::HertzSpring{s.hertz_stiffness},
-                  dem::ViscousDashpot{s.damping_ratio, dem::DashpotStiffness::tangent},
-                  dem::TensionPolicy::full};
-    dem::Solver<2, Law> solver(scene, law, options);
+    dem::Solver<2, Model> solver(scene, Model{}, options);
     const auto& x = scene.particles.position[0];
     const auto& v = scene.particles.velocity[0];
 
@@ -365,16 +373,26 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         const auto& ledger = solver.energy();
         if (n == 0) total_0 = ledger.total();
         worst_balance = std::max(worst_balance, std::abs(ledger.total() - total_0));
-        // Per base disc: contact episodes and the dashpot work F_d * overlap_rate * dt.
+        // Per base disc: contact episodes and the dashpot work of the step, the solver's
+        // per-contact increments (the ledger's dashpot term is their sum); a contact that
+        // ended in this step adds its closing half first.
+        const auto& ended = solver.ended_contacts();
+        for (std::size_t k = 0; k < ended.size(); ++k) {
+            if (ended[k].kind != dem::PartnerKind::particle) continue;
+            const auto j = std::size_t(ended[k].partner - 1);
+            m.total_loss[j] += solver.ended_work()[k].dashpot;
+            if (primary_open[j]) m.primary_loss[j] += solver.ended_work()[k].dashpot;
+        }
         std::vector<char> now(n_base, 0);
         int touching_count = 0, first = -1, second = -1;
         bool on_substrate = false;
-        for (const auto& c : solver.contacts()) {
-            if (c.kind == dem::PartnerKind::segment) on_substrate = true;
+        for (std::size_t k = 0; k < solver.contacts().size(); ++k) {
+            const auto& c = solver.contacts()[k];
+            if (c.kind == dem::PartnerKind::wall) on_substrate = true;
             if (c.kind != dem::PartnerKind::particle) continue;
             const auto j = std::size_t(c.partner - 1);
             now[j] = 1;
-            const double work = c.force.dashpot * c.overlap_rate * s.dt;
+            const double work = solver.contact_work()[k].dashpot;
             m.total_loss[j] += work;
             if (primary_open[j] || !seen[j]) {
                 primary_open[j] = 1;

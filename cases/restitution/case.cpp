@@ -158,7 +158,9 @@ RestitutionSetup restitution_setup(const Parameters& p) {
                               : dem::linear_stiffness_from_modulus<2>(
                                     p.number("effective_modulus"), s.radius, s.radius, s.thickness);
     } else {
-        s.stiffness = dem::hertz_stiffness_pfc(p.number("shear_modulus"), p.number("poisson_ratio"),
+        s.shear_modulus = p.number("shear_modulus");
+        s.poisson_ratio = p.number("poisson_ratio");
+        s.stiffness = dem::hertz_stiffness_pfc(s.shear_modulus, s.poisson_ratio,
                                                dem::hertz_radius_pfc(s.radius, dem::rigid));
     }
 

@@ -27,7 +27,8 @@ struct RestitutionSetup {
     double fall_height = 0;  ///< H - r [m] (V^2 / 2g when impact_velocity is given)
     double gravity = 0;      ///< g [m/s^2]
     SpringModel spring = SpringModel::linear;
-    double stiffness = 0; ///< k [N/m] (linear) or k_H [N/m^1.5] (Hertz)
+    double stiffness = 0;                        ///< k [N/m] (linear) or k_H [N/m^1.5] (Hertz)
+    double shear_modulus = 0, poisson_ratio = 0; ///< G [Pa], nu (Hertz: k_H is built from them)
     DashpotModel dashpot = DashpotModel::viscous;
     double damping_ratio = 0;     ///< zeta (viscous)
     double stiffness_damping = 0; ///< beta [s] (stiffness-proportional)

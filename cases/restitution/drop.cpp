@@ -16,7 +16,7 @@
 
 #include "cases/framework/progress.hpp"
 
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/dispatch.hpp"
 #include "dem/solver.hpp"
 #include "dem/vtk_writer.hpp"
 
@@ -49,11 +49,27 @@ template <int D> dem::Scene<D> drop_scene(const RestitutionSetup& s, double touc
     scene.thickness = s.thickness;
     const Vec<D> up = Vec<D>::Unit(D - 1);
     scene.gravity = -g * up;
-    scene.particles.add((s.radius + gap) * up, -start_speed * up, s.radius, s.mass);
+    // Material 0, the bead: its spring (the base is rigid, so the bead's k or its G and nu
+    // make the contact's) and the dashpot. Material 1, the rigid base, with the same dashpot
+    // parameters: a pair takes their mean, so the contact's are the set-up's.
+    dem::Material bead;
+    if (s.spring == SpringModel::linear) {
+        bead.normal_stiffness = s.stiffness;
+    } else {
+        bead.shear_modulus = s.shear_modulus;
+        bead.poisson_ratio = s.poisson_ratio;
+    }
+    bead.damping_ratio = s.damping_ratio;
+    bead.stiffness_damping = s.stiffness_damping;
+    dem::Material base; // rigid: normal_stiffness and shear_modulus infinite
+    base.damping_ratio = s.damping_ratio;
+    base.stiffness_damping = s.stiffness_damping;
+    scene.materials = {bead, base};
+    scene.particles.add((s.radius + gap) * up, -start_speed * up, s.radius, s.mass, false, 0);
     if constexpr (D == 2)
-        scene.segments.push_back({Vec<2>(-1.0, 0.0), Vec<2>(1.0, 0.0)});
+        scene.add_wall(dem::SegmentWall(Vec<2>(-1.0, 0.0), Vec<2>(1.0, 0.0))).material = 1;
     else
-        scene.planes.push_back({Vec<D>::Zero(), up});
+        scene.add_plane(Vec<D>::Zero(), up, Vec<D>::Zero(), 1);
     return scene;
 }
 
@@ -209,25 +225,33 @@ RestitutionMeasurement drop(const RestitutionSetup& s, const Law& law, const Dem
     return m;
 }
 
-// Call f with the normal law of the set-up, so the step loop is compiled for it.
+// The contact models this case is compiled for: the two springs with no dashpot, the viscous
+// and the stiffness-proportional one (frictionless: a normal impact needs no more).
+using RestitutionModels =
+    dem::ModelList<dem::ContactModel<dem::normal::Hooke, dem::damping::None>,
+                   dem::ContactModel<dem::normal::Hooke, dem::damping::Viscous>,
+                   dem::ContactModel<dem::normal::Hooke, dem::damping::StiffnessProportional>,
+                   dem::ContactModel<dem::normal::Hertz, dem::damping::None>,
+                   dem::ContactModel<dem::normal::Hertz, dem::damping::Viscous>,
+                   dem::ContactModel<dem::normal::Hertz, dem::damping::StiffnessProportional>>;
+
+/// The set-up's contact model by name.
+dem::ContactModelSpec contact_model_spec(const RestitutionSetup& s) {
+    dem::ContactModelSpec spec;
+    spec.normal = s.spring == SpringModel::linear ? "hooke" : "hertz";
+    if (s.dashpot == DashpotModel::stiffness_proportional)
+        spec.damping = "stiffness_proportional";
+    else // elastic: no dashpot is evaluated at all
+        spec.damping = s.damping_ratio == 0.0 ? "none" : "viscous";
+    spec.tension = s.no_tension ? dem::TensionPolicy::no_tension : dem::TensionPolicy::full;
+    spec.dashpot_stiffness = s.secant_dashpot ? dem::damping::DashpotStiffness::secant
+                                              : dem::damping::DashpotStiffness::tangent;
+    return spec;
+}
+
+// Call f with the contact model of the set-up, so the step loop is compiled for it.
 template <class F> RestitutionMeasurement with_normal_law(const RestitutionSetup& s, F&& f) {
-    using namespace dem;
-    const TensionPolicy tension = s.no_tension ? TensionPolicy::no_tension : TensionPolicy::full;
-    auto with_spring = [&](auto spring) {
-        using Spring = decltype(spring);
-        if (s.dashpot == DashpotModel::stiffness_proportional)
-            return f(NormalLaw<Spring, StiffnessProportionalDashpot>{
-                spring, {s.stiffness_damping}, tension});
-        if (s.damping_ratio == 0.0) // elastic: no dashpot is evaluated at all
-            return f(NormalLaw<Spring, NoDashpot>{spring, {}, tension});
-        return f(NormalLaw<Spring, ViscousDashpot>{
-            spring,
-            {s.damping_ratio,
-             s.secant_dashpot ? DashpotStiffness::secant : DashpotStiffness::tangent},
-            tension});
-    };
-    if (s.spring == SpringModel::linear) return with_spring(LinearSpring{s.stiffness});
-    return with_spring(HertzSpring{s.stiffness});
+    return dem::with_contact_model<RestitutionModels>(contact_model_spec(s), f);
 }
 
 } // namespace

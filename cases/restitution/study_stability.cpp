@@ -4,7 +4,7 @@
 #include "cases/restitution/study_tools.hpp"
 #include "oracles/integrators/central_difference_stability.hpp"
 
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 
 #include <algorithm>
@@ -32,14 +32,18 @@ double measured_spectral_radius(double stiffness, double zeta, double mass, doub
     scene.gravity = -gravity * up;
     const double radius = 0.005, static_overlap = mass * gravity / stiffness;
     const double release = 1e-4 * static_overlap;
+    dem::Material bead, base; // the base rigid, so the contact's k and zeta are the bead's
+    bead.normal_stiffness = stiffness;
+    bead.damping_ratio = base.damping_ratio = zeta;
+    scene.materials = {bead, base};
     scene.particles.add((radius - static_overlap - release) * up, Vec<3>::Zero(), radius, mass);
-    scene.planes.push_back({Vec<3>::Zero(), up});
+    scene.add_plane(Vec<3>::Zero(), up, Vec<3>::Zero(), 1);
     SolverOptions options;
     options.dt = dt;
     options.stability_guard = false; // measure the growth, do not stop it
     options.track_energy = false;
-    using Law = NormalLaw<LinearSpring, ViscousDashpot>;
-    Solver<3, Law> solver(scene, Law{{stiffness}, {zeta}, TensionPolicy::full}, options);
+    using Model = ContactModel<normal::Hooke, damping::Viscous>;
+    Solver<3, Model> solver(scene, Model{}, options);
     std::vector<double> d;
     for (long n = 0; n < steps; ++n) {
         const double deviation = (radius - scene.particles.position[0].z()) - static_overlap;

@@ -1,60 +1,61 @@
-// The contact list: one entry per touching pair, rebuilt in place every step (its storage is
-// kept, so the step loop allocates nothing once the list has grown to its working size).
-// Per-pair history (the shear spring, the number of steps in contact) is carried from one
-// step's list to the next while the pair stays in contact: both lists are in the same
-// deterministic order (contact_order), so one merge pass finds each pair's predecessor.
+// The contact list: one entry per touching pair (or particle-wall feature), rebuilt in place
+// every step (its storage is kept, so the step loop allocates nothing once the list has grown
+// to its working size). A contact carries, while it lasts, the pair parameters built when it
+// opened and the history its model keeps (shear spring, ...): the solver generates contacts
+// in a deterministic order (contact_before) and finds each one's predecessor in the last
+// step's list by one merge pass, before the model evaluates it.
 #pragma once
 
-#include "dem/normal_law.hpp"
+#include "dem/contact_model/contact_model.hpp"
 #include "geometry/vec.hpp"
 
 #include <vector>
 
 namespace demefg::dem {
 
-enum class PartnerKind : unsigned char { particle, plane, segment };
+enum class PartnerKind : unsigned char { particle, wall };
 
-template <int D> struct Contact {
+/// The key and state of one contact under the contact model `Model`.
+template <int D, class Model> struct Contact {
     int particle = 0; ///< the particle i (never fixed when the partner is a wall)
-    int partner = 0;  ///< particle j > i, or the index of the plane or segment
+    int partner = 0;  ///< particle j > i, or the wall's index in the scene
+    int feature = 0;  ///< the wall feature touched (0 for a particle partner)
     PartnerKind kind = PartnerKind::particle;
-    double overlap = 0.0;      ///< [m]
-    double overlap_rate = 0.0; ///< d overlap / dt from the lagged velocities [m/s]
-    double effective_mass = 0.0;
+    double overlap = 0.0;           ///< [m]
+    double overlap_rate = 0.0;      ///< d overlap / dt from the lagged velocities [m/s]
     Vec<D> normal = Vec<D>::Zero(); ///< from partner to particle
-    NormalForce force;              ///< the law's evaluation at this step
-    /// History, kept across steps while the pair stays in contact (zero when it closes):
-    Vec<D> shear_spring = Vec<D>::Zero(); ///< incremental shear displacement [m] (eq. 2.3)
-    long steps_in_contact = 0;            ///< consecutive steps this pair has been in contact
+    typename Model::Pair pair;      ///< parameters, from the materials when the contact opened
+    NormalForce force;              ///< the normal part of this step's evaluation
+    [[no_unique_address]] typename Model::tangential_type::template Output<D> tangential;
+    [[no_unique_address]] typename Model::template History<D> history; ///< kept across steps
+    long steps_in_contact = 0; ///< consecutive steps this pair has been in contact
+    /// Energy bookkeeping (track_energy): the dashpot's and the wall's power at the last
+    /// integer level [W], for the trapezoid of the next step.
+    double dashpot_power = 0.0, wall_power = 0.0;
+
+    /// Contact point (mid-overlap, on the line from the particle's centre along -normal) [m].
+    Vec<D> point(const Vec<D>& particle_centre, double particle_radius) const {
+        return particle_centre - (particle_radius - 0.5 * overlap) * normal;
+    }
 };
 
-template <int D> using ContactList = std::vector<Contact<D>>;
+/// One contact's energy increments of the last step (trapezoidal between levels n-1 and
+/// n) [J]: what its dashpot dissipated and what the wall did on the particle. The ledger's
+/// totals are their sums.
+struct ContactWork {
+    double dashpot = 0.0;
+    double boundary = 0.0;
+};
 
-/// Rank of a contact in the list order: by particle, then walls (planes, segments), then
-/// particle partners, then partner index — the order the solver generates contacts in.
-template <int D> bool contact_before(const Contact<D>& a, const Contact<D>& b) {
-    auto rank = [](PartnerKind k) {
-        return k == PartnerKind::plane ? 0 : (k == PartnerKind::segment ? 1 : 2);
-    };
+template <int D, class Model> using ContactList = std::vector<Contact<D, Model>>;
+
+/// The list order: by particle, then walls before particle partners, then partner index,
+/// then wall feature — the order the solver generates contacts in.
+template <class A, class B> bool contact_before(const A& a, const B& b) {
     if (a.particle != b.particle) return a.particle < b.particle;
-    if (a.kind != b.kind) return rank(a.kind) < rank(b.kind);
-    return a.partner < b.partner;
-}
-
-/// Copy the history of every contact of `current` that was also in `previous` (both in
-/// contact_before order) and count its steps in contact; one linear pass, no allocation.
-template <int D> void carry_history(const ContactList<D>& previous, ContactList<D>& current) {
-    std::size_t p = 0;
-    for (auto& c : current) {
-        while (p < previous.size() && contact_before(previous[p], c))
-            ++p;
-        if (p < previous.size() && !contact_before(c, previous[p])) {
-            c.shear_spring = previous[p].shear_spring;
-            c.steps_in_contact = previous[p].steps_in_contact + 1;
-        } else {
-            c.steps_in_contact = 1;
-        }
-    }
+    if (a.kind != b.kind) return a.kind == PartnerKind::wall;
+    if (a.partner != b.partner) return a.partner < b.partner;
+    return a.feature < b.feature;
 }
 
 } // namespace demefg::dem

@@ -1,19 +1,29 @@
 // The energy ledger (thesis §5.4.2-5.4.3, eq. 5.39-5.41): where the energy of the scene is
 // at a time level, and what left it. Their sum stays equal to the initial energy up to the
-// integrator's error (a test). All energies in J (2D: per thickness of the scene).
+// integrator's error (a test). All energies in J (2D: per thickness of the scene). The
+// dissipated and boundary terms are sums of per-contact increments the solver computes once
+// (Contact::dashpot_work, ::boundary_work, ::slip_work), so a case that splits them by
+// contact adds up to these totals.
 #pragma once
 
 namespace demefg::dem {
 
 struct EnergyLedger {
-    double kinetic = 0.0;       ///< (1/2) m v^2 at the integer time level
-    double potential = 0.0;     ///< -m g . x (gravitational, relative to the origin)
-    double strain = 0.0;        ///< stored in the contact springs
-    double dashpot = 0.0;       ///< dissipated by the dashpots so far (>= 0)
-    double boundary_work = 0.0; ///< work done on the particles by moving walls so far
+    double kinetic = 0.0;           ///< translational, (1/2) m v^2 at the integer time level
+    double rotational = 0.0;        ///< (1/2) I omega^2 at the integer time level
+    double potential = 0.0;         ///< -m g . x (gravitational, relative to the origin)
+    double strain = 0.0;            ///< stored in the normal contact springs
+    double tangential_strain = 0.0; ///< stored in the shear springs
+    double dashpot = 0.0;           ///< dissipated by the normal dashpots so far (>= 0)
+    double slip = 0.0;              ///< dissipated by Coulomb sliding so far (>= 0)
+    double boundary_work = 0.0;     ///< work done on the particles by moving walls so far
 
-    /// kinetic + potential + strain + dashpot - boundary work: constant in exact arithmetic.
-    double total() const { return kinetic + potential + strain + dashpot - boundary_work; }
+    /// Everything in the scene plus everything that left it, minus the work put in by walls:
+    /// constant in exact arithmetic.
+    double total() const {
+        return kinetic + rotational + potential + strain + tangential_strain + dashpot + slip -
+               boundary_work;
+    }
 };
 
 } // namespace demefg::dem

@@ -3,6 +3,7 @@
 // (PFC2D convention: unit thickness by default); spheres (D = 3) their full mass.
 #pragma once
 
+#include "dem/spin.hpp"
 #include "geometry/vec.hpp"
 
 #include <cstddef>
@@ -17,17 +18,28 @@ template <int D> struct Particles {
     std::vector<double> radius;       ///< [m]
     std::vector<double> mass;         ///< [kg] (2D: per thickness of the scene)
     std::vector<unsigned char> fixed; ///< fixed particles are not integrated
+    std::vector<int> material;        ///< index into the scene's materials
+    /// Rotation (integrated only when the contact model has a tangential or rolling part):
+    std::vector<Spin<D>> angular_velocity; ///< [rad/s]; inside a run omega^{n-1/2}
+    std::vector<Spin<D>> torque;           ///< of the last evaluation [N m]
+    std::vector<double> inertia;           ///< moment of inertia about the centre [kg m^2]
 
     std::size_t size() const { return position.size(); }
 
-    /// Append one particle; returns its index.
-    std::size_t add(const Vec<D>& x, const Vec<D>& v, double r, double m, bool is_fixed = false) {
+    /// Append one particle (a solid sphere or disc: inertia 2/5 or 1/2 m r^2, at rest in
+    /// rotation); returns its index.
+    std::size_t add(const Vec<D>& x, const Vec<D>& v, double r, double m, bool is_fixed = false,
+                    int material_index = 0) {
         position.push_back(x);
         velocity.push_back(v);
         force.push_back(Vec<D>::Zero());
         radius.push_back(r);
         mass.push_back(m);
         fixed.push_back(is_fixed ? 1 : 0);
+        material.push_back(material_index);
+        angular_velocity.push_back(zero_spin<D>());
+        torque.push_back(zero_spin<D>());
+        inertia.push_back(solid_moment_of_inertia<D>(m, r));
         return position.size() - 1;
     }
 };

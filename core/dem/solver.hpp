@@ -1,23 +1,34 @@
 // The DEM solver: central-difference integration with velocities at half steps (Cundall &
 // Strack 1979; thesis Table 6-1, DE column — thesis eq. 6.55 prints a stray factor dt):
 //
-//   F^n      = contact forces at x^n, dashpots from the lagged velocity v^{n-1/2}
-//   v^{n+1/2} = v^{n-1/2} + dt (F^n / m + g)
-//   x^{n+1}   = x^n + dt v^{n+1/2}
+//   F^n, T^n         = contact forces and torques at x^n, from the lagged v^{n-1/2}, omega^{n-1/2}
+//   v^{n+1/2}        = v^{n-1/2} + dt (F^n / m + g),   omega^{n+1/2} = omega^{n-1/2} + dt T^n / I
+//   x^{n+1}          = x^n + dt v^{n+1/2}
 //
-// The initial velocity v(0) of the scene is shifted to v^{-1/2} = v(0) - (dt/2) a(0).
-// Stability: every contact is checked each step against dt_crit of dem/stability.hpp (the
-// lagged-dashpot limit); non-finite states and overlaps beyond a fraction of the smaller
-// radius stop the run too. Each check throws InstabilityError with the step and the contact.
+// The initial velocity v(0) of the scene is shifted to v^{-1/2} = v(0) - (dt/2) a(0) (and
+// omega likewise). Discs and spheres are solid bodies of revolution, so their orientation
+// never enters a force and is not integrated; a sphere's inertia is isotropic, so there is no
+// gyroscopic term.
+//
+// Per contact and step, in this order (the contact model fixes the order inside step 3):
+//   1. geometry (narrow phase) of every listed pair and every listed particle-wall pair;
+//   2. the contact's predecessor in the last step's list (one merge pass: both lists are in
+//      contact_before order): its pair parameters and history are carried over, or, for a
+//      contact that opens, the parameters are built from the two materials (mixing rules);
+//   3. kinematics (relative velocity at the contact point, spins included) and the model's
+//      evaluation: normal force, tangential force, their torques on both bodies;
+//   4. the stability check (dem/stability.hpp: the lagged-dashpot limit on the normal spring
+//      and, with friction, on the shear spring) and the blow-up check; each throws
+//      InstabilityError with the step and the contact.
 //
 // What a scene does not need is skipped: fixed particles are not integrated, fixed-fixed
-// pairs are never tested, the energy ledger costs nothing when track_energy is off.
-// Contact detection: the broad phase (geometry/broad_phase.hpp: brute force for tiny scenes,
-// a cell grid for larger ones) lists the pairs within a Verlet skin; the list is rebuilt only
-// when some particle has moved more than skin/2 since the last build (then no unlisted pair
-// can have closed its gap), and the narrow phase tests the listed pairs every step. Walls are
-// tested against every moving particle each step (scenes have few walls). The contact list
-// keeps per-pair history across steps (dem/contact_list.hpp).
+// pairs are never tested, spins and torques exist only for models with a tangential or
+// rolling part, and the energy ledger costs nothing when track_energy is off.
+// Contact detection: the broad phase (geometry/broad_phase.hpp) lists the particle pairs within
+// a Verlet skin, and the solver lists the particle-wall pairs within the same skin (by each
+// wall's distance); both lists are rebuilt only when some particle or wall has moved more
+// than skin/2 since the last build (then no unlisted pair can have closed its gap), and the
+// narrow phase tests the listed pairs every step.
 #pragma once
 
 #include "dem/contact_list.hpp"
@@ -53,10 +64,19 @@ struct SolverOptions {
     geometry::BroadPhaseMethod broad_phase = geometry::BroadPhaseMethod::automatic;
 };
 
-template <int D, class Law> class Solver {
+/// Effective mass of the tangential oscillation of a solid sphere (disc) on a fixed partner,
+/// m_c / (1 + m r^2 / I) = (2/7) m_c (sphere) or (1/3) m_c (disc): the mass the shear spring's
+/// stability check uses.
+template <int D> constexpr double tangential_mass_factor() {
+    return D == 3 ? 2.0 / 7.0 : 1.0 / 3.0;
+}
+
+template <int D, class Model> class Solver {
   public:
-    Solver(Scene<D>& scene, const Law& law, const SolverOptions& options)
-        : scene_(scene), law_(law), options_(options) {
+    using contact_type = Contact<D, Model>;
+
+    Solver(Scene<D>& scene, const Model& model, const SolverOptions& options)
+        : scene_(scene), model_(model), options_(options) {
         if (!(options.dt > 0.0) || !std::isfinite(options.dt))
             throw std::invalid_argument("dt = " + std::to_string(options.dt) +
                                         " s: the time step must be finite and > 0");
@@ -65,20 +85,25 @@ template <int D, class Law> class Solver {
                                         ": the Verlet skin fraction must be finite and >= 0");
         geometry::validate_spheres<D>(scene.particles.position, scene.particles.radius,
                                       scene.particles.fixed);
+        validate_materials();
         const auto& radii = scene.particles.radius;
         const double r_min = radii.empty() ? 0.0 : *std::min_element(radii.begin(), radii.end());
         geometry::BroadPhaseOptions bp;
         bp.skin = options.skin_fraction * (r_min > 0.0 ? r_min : 0.0);
         bp.method = options.broad_phase;
         broad_ = geometry::BroadPhase<D>(bp);
+        wall_travel_.assign(scene.walls.size(), 0.0);
         contacts_.reserve(16 + 4 * scene.particles.size());
         previous_.reserve(16 + 4 * scene.particles.size());
-        // v^{-1/2} = v(0) - dt/2 a(0), a(0) with the dashpots seeing v(0).
+        // v^{-1/2} = v(0) - dt/2 a(0), a(0) with the dashpots seeing v(0); omega likewise.
         compute_forces();
         auto& p = scene_.particles;
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (!p.fixed[i])
+            if (!p.fixed[i]) {
                 p.velocity[i] -= 0.5 * options_.dt * (p.force[i] / p.mass[i] + scene_.gravity);
+                if constexpr (Model::needs_spin)
+                    p.angular_velocity[i] -= 0.5 * options_.dt * p.torque[i] / p.inertia[i];
+            }
     }
 
     /// One step: forces at x^n, kick, energy at level n, drift to x^{n+1}.
@@ -86,7 +111,7 @@ template <int D, class Law> class Solver {
         compute_forces();
         auto& p = scene_.particles;
         const double dt = options_.dt;
-        double kinetic = 0.0, potential = 0.0;
+        double kinetic = 0.0, rotational = 0.0, potential = 0.0;
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.fixed[i]) continue;
             const Vec<D> v_old = p.velocity[i];
@@ -96,8 +121,16 @@ template <int D, class Law> class Solver {
                 kinetic += 0.5 * p.mass[i] * v_mid.squaredNorm();
                 potential -= p.mass[i] * scene_.gravity.dot(p.position[i]);
             }
+            if constexpr (Model::needs_spin) {
+                const Spin<D> w_old = p.angular_velocity[i];
+                p.angular_velocity[i] += dt * p.torque[i] / p.inertia[i];
+                if (options_.track_energy) {
+                    const Spin<D> w_mid = 0.5 * (w_old + p.angular_velocity[i]);
+                    rotational += 0.5 * p.inertia[i] * spin_squared_norm<D>(w_mid);
+                }
+            }
         }
-        if (options_.track_energy) update_ledger(kinetic, potential);
+        if (options_.track_energy) update_ledger(kinetic, rotational, potential);
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.fixed[i]) continue;
             p.position[i] += dt * p.velocity[i];
@@ -115,9 +148,20 @@ template <int D, class Law> class Solver {
     /// Time level of the last force evaluation and energy ledger, t_n = (steps - 1) dt.
     double force_time() const { return double(step_ - 1) * options_.dt; }
     double dt() const { return options_.dt; }
-    const ContactList<D>& contacts() const { return contacts_; }
+    const Model& model() const { return model_; }
+    const ContactList<D, Model>& contacts() const { return contacts_; }
+    /// The contacts of the last step that did not survive into this one, with their last
+    /// state.
+    const ContactList<D, Model>& ended_contacts() const { return ended_; }
+    /// With track_energy: the energy increments of the last step of contacts()[k] and of
+    /// ended_contacts()[k] (the closing half of the trapezoid); the ledger's dashpot and
+    /// boundary terms are exactly their sums.
+    const std::vector<ContactWork>& contact_work() const { return work_; }
+    const std::vector<ContactWork>& ended_work() const { return ended_work_; }
     /// The broad phase's current pair list (pairs within the skin at its last build).
     const geometry::BroadPhase<D>& broad_phase() const { return broad_; }
+    /// Particle-wall pairs listed at the last build: (particle, wall), sorted.
+    const std::vector<std::pair<int, int>>& wall_pairs() const { return wall_pairs_; }
     /// Broad-phase builds so far (the first in the constructor).
     long pair_list_builds() const { return builds_; }
     const EnergyLedger& energy() const { return ledger_; }
@@ -126,123 +170,253 @@ template <int D, class Law> class Solver {
     /// The smallest dt_crit over the current contacts (infinity without contacts) [s].
     double largest_stable_step() const {
         double dt = std::numeric_limits<double>::infinity();
-        for (const auto& c : contacts_)
+        for (const auto& c : contacts_) {
             if (c.force.tangent_stiffness > 0.0)
-                dt =
-                    std::min(dt, critical_time_step(c.force.tangent_stiffness,
-                                                    c.force.damping_coefficient, c.effective_mass));
+                dt = std::min(dt, critical_time_step(c.force.tangent_stiffness,
+                                                     c.force.damping_coefficient,
+                                                     c.pair.effective_mass));
+            if constexpr (Model::frictional)
+                dt = std::min(
+                    dt, critical_time_step(c.tangential.stiffness, 0.0,
+                                           tangential_mass_factor<D>() * c.pair.effective_mass));
+        }
         return dt;
     }
 
   private:
-    /// Rebuild the pair list when a particle moved more than skin/2 since the last build: a
-    /// pair's gap shrinks by at most the sum of the two displacements, so an unlisted pair
-    /// (gap > skin at the build) cannot touch before then. The trigger uses 0.99 of the
-    /// bound, a margin far above the round-off of the displacements (a few ulps).
+    /// Every particle and wall names a material that exists, and the model accepts every
+    /// pair of materials that can meet (throws MaterialError naming the sub-model, the
+    /// parameter and the two materials). Radii and masses do not enter the checks.
+    void validate_materials() const {
+        const auto& p = scene_.particles;
+        const int count = int(scene_.materials.size());
+        auto check_index = [&](int m, const std::string& who) {
+            if (m < 0 || m >= count)
+                throw std::invalid_argument(who + " has material " + std::to_string(m) +
+                                            " outside [0, " + std::to_string(count) +
+                                            ") (the scene has " + std::to_string(count) +
+                                            " materials)");
+        };
+        std::vector<char> used(std::size_t(count), 0), walls(std::size_t(count), 0);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            check_index(p.material[i], "particle " + std::to_string(i));
+            used[std::size_t(p.material[i])] = 1;
+        }
+        for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
+            check_index(scene_.walls[w]->material, "wall " + std::to_string(w));
+            walls[std::size_t(scene_.walls[w]->material)] = 1;
+        }
+        for (int a = 0; a < count; ++a)
+            for (int b = 0; b < count; ++b) {
+                if (!used[std::size_t(a)] || !(used[std::size_t(b)] || walls[std::size_t(b)]))
+                    continue;
+                const bool wall = !used[std::size_t(b)];
+                try {
+                    model_.prepare(MaterialPair{scene_.materials[std::size_t(a)],
+                                                scene_.materials[std::size_t(b)], 1.0,
+                                                wall ? rigid : 1.0, 1.0, wall ? rigid : 1.0});
+                } catch (const MaterialError& e) {
+                    throw MaterialError(std::string(e.what()) + " [materials " + std::to_string(a) +
+                                        " and " + std::to_string(b) + "]");
+                }
+            }
+    }
+
+    /// Rebuild the pair lists when a particle or a wall moved more than skin/2 since the
+    /// last build: a pair's gap shrinks by at most the sum of the two displacements, so an
+    /// unlisted pair (gap > skin at the build) cannot touch before then. The trigger uses
+    /// 0.99 of the bound, a margin far above the round-off of the displacements (a few ulps).
     void update_pair_list() {
         const auto& p = scene_.particles;
         bool rebuild = reference_.size() != p.size();
+        const double limit = 0.99 * 0.5 * broad_.options().skin;
         if (!rebuild) {
-            const double limit = 0.99 * 0.5 * broad_.options().skin;
             const double limit2 = limit * limit;
             for (std::size_t i = 0; i < p.size() && !rebuild; ++i)
                 if (!p.fixed[i] && !((p.position[i] - reference_[i]).squaredNorm() <= limit2))
                     rebuild = true; // also true for a non-finite position
+            for (std::size_t w = 0; w < wall_travel_.size() && !rebuild; ++w)
+                if (!(wall_travel_[w] <= limit)) rebuild = true;
         }
         if (!rebuild) return;
         broad_.build(p.position, p.radius, p.fixed);
         reference_ = p.position; // same size after the first build: no allocation
+        build_wall_pairs();
+        std::fill(wall_travel_.begin(), wall_travel_.end(), 0.0);
         ++builds_;
+    }
+
+    /// List (i, w) when particle i is within the skin of wall w; the filter is widened by
+    /// 1e-9 r, far above the round-off of the wall's distance.
+    void build_wall_pairs() {
+        const auto& p = scene_.particles;
+        const double skin = broad_.options().skin;
+        wall_pairs_.clear();
+        if (scene_.walls.empty()) return;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.fixed[i]) continue;
+            for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
+                const double gap = scene_.walls[w]->distance(p.position[i]) - p.radius[i];
+                if (!(gap > skin + 1e-9 * p.radius[i])) wall_pairs_.emplace_back(int(i), int(w));
+            }
+        }
     }
 
     void compute_forces() {
         auto& p = scene_.particles;
         for (auto& f : p.force)
             f.setZero();
+        if constexpr (Model::needs_spin)
+            for (auto& t : p.torque)
+                t = zero_spin<D>();
         update_pair_list();
         std::swap(previous_, contacts_);
         contacts_.clear();
+        ended_.clear();
+        cursor_ = 0;
         const std::size_t n = p.size();
         const auto& pairs = broad_.pairs();
-        std::size_t k = 0;
+        std::size_t k = 0, kw = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            if (!p.fixed[i]) {
-                for (std::size_t w = 0; w < scene_.planes.size(); ++w) {
-                    const auto& plane = scene_.planes[w];
-                    const auto g = geometry::sphere_plane<D>(p.position[i], p.radius[i],
-                                                             plane.point, plane.normal);
-                    if (g.overlap > 0.0)
-                        add_contact(int(i), int(w), PartnerKind::plane, g, plane.velocity,
-                                    p.mass[i]);
-                }
-                if constexpr (D == 2) {
-                    for (std::size_t w = 0; w < scene_.segments.size(); ++w) {
-                        const auto& seg = scene_.segments[w];
-                        const auto g =
-                            geometry::disc_segment(p.position[i], p.radius[i], seg.a, seg.b);
-                        if (g.overlap > 0.0)
-                            add_contact(int(i), int(w), PartnerKind::segment, g, seg.velocity,
-                                        p.mass[i]);
-                    }
-                }
+            // The listed walls of i, in wall order; each wall's features in its own order.
+            for (; kw < wall_pairs_.size() && std::size_t(wall_pairs_[kw].first) == i; ++kw) {
+                const int w = wall_pairs_[kw].second;
+                touched_.clear();
+                scene_.walls[std::size_t(w)]->touch(p.position[i], p.radius[i], touched_);
+                for (const auto& t : touched_)
+                    add_contact(int(i), w, t.feature, PartnerKind::wall, t.geometry);
             }
             // The listed pairs (i, j), j > i, in order; fixed-fixed pairs are never listed.
             for (; k < pairs.size() && std::size_t(pairs[k].i) == i; ++k) {
                 const std::size_t j = std::size_t(pairs[k].j);
                 const auto g = geometry::sphere_sphere<D>(p.position[i], p.radius[i], p.position[j],
                                                           p.radius[j]);
-                if (g.overlap > 0.0) {
-                    const double mi = p.fixed[i] ? rigid : p.mass[i];
-                    const double mj = p.fixed[j] ? rigid : p.mass[j];
-                    add_contact(int(i), int(j), PartnerKind::particle, g, Vec<D>::Zero(),
-                                effective_mass(mi, mj));
-                }
+                if (g.overlap > 0.0) add_contact(int(i), int(j), 0, PartnerKind::particle, g);
             }
         }
-        carry_history(previous_, contacts_);
+        for (; cursor_ < previous_.size(); ++cursor_)
+            ended_.push_back(previous_[cursor_]);
     }
 
-    void add_contact(int i, int partner, PartnerKind kind, const geometry::ContactGeometry<D>& g,
-                     const Vec<D>& wall_velocity, double m_c) {
+    void add_contact(int i, int partner, int feature, PartnerKind kind,
+                     const geometry::ContactGeometry<D>& g) {
         auto& p = scene_.particles;
-        Contact<D> c;
+        const auto si = std::size_t(i), sj = std::size_t(partner);
+        contact_type c;
         c.particle = i;
         c.partner = partner;
+        c.feature = feature;
         c.kind = kind;
         c.overlap = g.overlap;
         c.normal = g.normal;
-        c.effective_mass = m_c;
-        const Vec<D> v_partner =
-            kind == PartnerKind::particle ? p.velocity[std::size_t(partner)] : wall_velocity;
+        // 2. The predecessor: carry parameters and history, or open the contact.
+        while (cursor_ < previous_.size() && contact_before(previous_[cursor_], c))
+            ended_.push_back(previous_[cursor_++]);
+        if (cursor_ < previous_.size() && !contact_before(c, previous_[cursor_])) {
+            const contact_type& before = previous_[cursor_++];
+            c.pair = before.pair;
+            c.history = before.history;
+            c.steps_in_contact = before.steps_in_contact + 1;
+            c.dashpot_power = before.dashpot_power;
+            c.wall_power = before.wall_power;
+        } else {
+            c.pair = model_.prepare(material_pair(c));
+            c.steps_in_contact = 1;
+        }
+        // 3. Kinematics and evaluation.
+        ContactKinematics<D> kin;
+        kin.overlap = g.overlap;
+        kin.normal = g.normal;
+        kin.point = g.point;
+        kin.dt = options_.dt;
+        kin.branch_length = p.radius[si] - 0.5 * g.overlap;
+        Vec<D> v_partner =
+            kind == PartnerKind::particle ? p.velocity[sj] : scene_.walls[sj]->velocity_at(g.point);
+        Vec<D> v_particle = p.velocity[si];
+        if constexpr (Model::needs_spin) {
+            // Branch vectors from each centre to the contact point (on the line of centres).
+            v_particle +=
+                spin_cross<D>(p.angular_velocity[si], Vec<D>(-kin.branch_length * g.normal));
+            if (kind == PartnerKind::particle) {
+                kin.partner_branch = p.radius[sj] - 0.5 * g.overlap;
+                v_partner +=
+                    spin_cross<D>(p.angular_velocity[sj], Vec<D>(kin.partner_branch * g.normal));
+            }
+        }
+        kin.relative_velocity = v_particle - v_partner;
         // The overlap grows when particle i moves against the normal relative to its partner.
-        c.overlap_rate = -(p.velocity[std::size_t(i)] - v_partner).dot(g.normal);
-        c.force = law_.evaluate(c.overlap, c.overlap_rate, m_c);
+        kin.overlap_rate = -kin.relative_velocity.dot(g.normal);
+        c.overlap_rate = kin.overlap_rate;
+        auto out = model_.evaluate(kin, c.pair, c.history);
+        c.force = out.normal;
+        c.tangential = out.tangential;
         check_contact(c);
-        p.force[std::size_t(i)] += c.force.total * g.normal;
-        if (kind == PartnerKind::particle)
-            p.force[std::size_t(partner)] -= c.force.total * g.normal;
+        // Forces and torques on both bodies.
+        p.force[si] += c.force.total * g.normal;
+        if (kind == PartnerKind::particle) p.force[sj] -= c.force.total * g.normal;
+        if constexpr (Model::frictional) {
+            const Vec<D>& ft = c.tangential.force;
+            p.force[si] += ft;
+            p.torque[si] += moment_of<D>(Vec<D>(-kin.branch_length * g.normal), ft);
+            if (kind == PartnerKind::particle) {
+                p.force[sj] -= ft;
+                p.torque[sj] += moment_of<D>(Vec<D>(kin.partner_branch * g.normal), Vec<D>(-ft));
+            }
+        }
         contacts_.push_back(c);
     }
 
-    void check_contact(const Contact<D>& c) const {
+    MaterialPair material_pair(const contact_type& c) const {
         const auto& p = scene_.particles;
+        const auto si = std::size_t(c.particle), sj = std::size_t(c.partner);
+        const Material& a = scene_.materials[std::size_t(p.material[si])];
+        if (c.kind == PartnerKind::wall)
+            return MaterialPair{a,
+                                scene_.materials[std::size_t(scene_.walls[sj]->material)],
+                                p.radius[si],
+                                rigid,
+                                p.mass[si],
+                                rigid};
+        return MaterialPair{a,
+                            scene_.materials[std::size_t(p.material[sj])],
+                            p.radius[si],
+                            p.radius[sj],
+                            p.fixed[si] ? rigid : p.mass[si],
+                            p.fixed[sj] ? rigid : p.mass[sj]};
+    }
+
+    void check_contact(const contact_type& c) const {
+        const auto& p = scene_.particles;
+        const double m_c = c.pair.effective_mass;
         if (options_.stability_guard &&
-            !step_is_stable(c.force.tangent_stiffness, c.force.damping_coefficient,
-                            c.effective_mass, options_.dt)) {
-            const double stable = critical_time_step(c.force.tangent_stiffness,
-                                                     c.force.damping_coefficient, c.effective_mass);
+            !step_is_stable(c.force.tangent_stiffness, c.force.damping_coefficient, m_c,
+                            options_.dt)) {
+            const double stable =
+                critical_time_step(c.force.tangent_stiffness, c.force.damping_coefficient, m_c);
             std::ostringstream msg;
             msg << "unstable step: dt = " << options_.dt << " s exceeds the stable limit " << stable
                 << " s of contact " << describe(c) << " at step " << step_ << " (overlap "
                 << c.overlap << " m, tangent stiffness " << c.force.tangent_stiffness << " N/m)";
             throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
         }
+        if constexpr (Model::frictional) {
+            const double m_t = tangential_mass_factor<D>() * m_c;
+            if (options_.stability_guard &&
+                !step_is_stable(c.tangential.stiffness, 0.0, m_t, options_.dt)) {
+                const double stable = critical_time_step(c.tangential.stiffness, 0.0, m_t);
+                std::ostringstream msg;
+                msg << "unstable step: dt = " << options_.dt << " s exceeds the stable limit "
+                    << stable << " s of the shear spring of contact " << describe(c) << " at step "
+                    << step_ << " (shear stiffness " << c.tangential.stiffness << " N/m)";
+                throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
+            }
+        }
         double r = p.radius[std::size_t(c.particle)];
         if (c.kind == PartnerKind::particle) r = std::min(r, p.radius[std::size_t(c.partner)]);
         if (c.overlap > options_.max_overlap_fraction * r || !std::isfinite(c.force.total)) {
             std::ostringstream msg;
-            const double stable = critical_time_step(c.force.tangent_stiffness,
-                                                     c.force.damping_coefficient, c.effective_mass);
+            const double stable =
+                critical_time_step(c.force.tangent_stiffness, c.force.damping_coefficient, m_c);
             msg << "blow-up: overlap " << c.overlap << " m of contact " << describe(c)
                 << " exceeds " << options_.max_overlap_fraction << " of the smaller radius at step "
                 << step_ << " (dt = " << options_.dt << " s; stable step of this contact " << stable
@@ -251,27 +425,58 @@ template <int D, class Law> class Solver {
         }
     }
 
-    void update_ledger(double kinetic, double potential) {
-        double strain = 0.0, dashpot_power = 0.0, wall_power = 0.0;
-        for (const auto& c : contacts_) {
-            strain += c.force.strain_energy;
+    /// The ledger at level n (after the kick, so v^n = (v^{n-1/2} + v^{n+1/2})/2 is known):
+    /// stored energies of the contacts, and each contact's dissipated and boundary work of
+    /// the step by the trapezoidal rule between levels n-1 and n (a contact that ended adds
+    /// its closing half); the totals are the sums of these increments.
+    void update_ledger(double kinetic, double rotational, double potential) {
+        const double half_dt = 0.5 * options_.dt;
+        const bool accumulate = step_ > 0;
+        const auto& p = scene_.particles;
+        double strain = 0.0, tangential_strain = 0.0, dashpot = 0.0, boundary = 0.0, slip = 0.0;
+        work_.resize(contacts_.size());
+        ended_work_.resize(ended_.size());
+        for (std::size_t k = 0; k < contacts_.size(); ++k) {
+            auto& c = contacts_[k];
+            const auto si = std::size_t(c.particle);
+            strain += model_.normal_strain_energy(c.pair, c.overlap);
             // Overlap rate at the integer level, from the averaged velocities.
-            const Vec<D> vi = mid_velocity(std::size_t(c.particle));
-            const Vec<D> vj = c.kind == PartnerKind::particle ? mid_velocity(std::size_t(c.partner))
-                                                              : wall_velocity(c);
-            dashpot_power += c.force.dashpot * (-(vi - vj).dot(c.normal));
-            if (c.kind != PartnerKind::particle) wall_power += c.force.total * c.normal.dot(vj);
+            const Vec<D> vi = mid_velocity(si);
+            const Vec<D> vj = c.kind == PartnerKind::particle
+                                  ? mid_velocity(std::size_t(c.partner))
+                                  : scene_.walls[std::size_t(c.partner)]->velocity_at(
+                                        c.point(p.position[si], p.radius[si]));
+            const double dashpot_power = c.force.dashpot * (-(vi - vj).dot(c.normal));
+            double wall_power = 0.0;
+            if (c.kind == PartnerKind::wall) wall_power = c.force.total * c.normal.dot(vj);
+            if constexpr (Model::frictional) {
+                tangential_strain += c.tangential.strain_energy;
+                if (accumulate) slip += c.tangential.slip_work;
+                if (c.kind == PartnerKind::wall) wall_power += c.tangential.force.dot(vj);
+            }
+            ContactWork& w = work_[k];
+            w.dashpot = accumulate ? half_dt * (c.dashpot_power + dashpot_power) : 0.0;
+            w.boundary = accumulate ? half_dt * (c.wall_power + wall_power) : 0.0;
+            dashpot += w.dashpot;
+            boundary += w.boundary;
+            c.dashpot_power = dashpot_power;
+            c.wall_power = wall_power;
         }
-        // Trapezoidal rule between the integer levels n-1 and n.
-        if (step_ > 0) {
-            ledger_.dashpot += 0.5 * options_.dt * (last_dashpot_power_ + dashpot_power);
-            ledger_.boundary_work += 0.5 * options_.dt * (last_wall_power_ + wall_power);
+        for (std::size_t k = 0; k < ended_.size(); ++k) {
+            ContactWork& w = ended_work_[k];
+            w.dashpot = accumulate ? half_dt * ended_[k].dashpot_power : 0.0;
+            w.boundary = accumulate ? half_dt * ended_[k].wall_power : 0.0;
+            dashpot += w.dashpot;
+            boundary += w.boundary;
         }
-        last_dashpot_power_ = dashpot_power;
-        last_wall_power_ = wall_power;
+        ledger_.dashpot += dashpot;
+        ledger_.boundary_work += boundary;
+        ledger_.slip += slip;
         ledger_.kinetic = kinetic;
+        ledger_.rotational = rotational;
         ledger_.potential = potential;
         ledger_.strain = strain;
+        ledger_.tangential_strain = tangential_strain;
     }
 
     /// v^n = (v^{n-1/2} + v^{n+1/2})/2, valid inside update_ledger (after the kick).
@@ -281,36 +486,22 @@ template <int D, class Law> class Solver {
         return p.velocity[i] - 0.5 * options_.dt * (p.force[i] / p.mass[i] + scene_.gravity);
     }
 
-    Vec<D> wall_velocity(const Contact<D>& c) const {
-        if (c.kind == PartnerKind::plane) return scene_.planes[std::size_t(c.partner)].velocity;
-        if constexpr (D == 2) return scene_.segments[std::size_t(c.partner)].velocity;
-        return Vec<D>::Zero();
-    }
-
     void move_walls() {
-        const double dt = options_.dt;
-        for (auto& plane : scene_.planes)
-            plane.point += dt * plane.velocity;
-        if constexpr (D == 2)
-            for (auto& seg : scene_.segments) {
-                seg.a += dt * seg.velocity;
-                seg.b += dt * seg.velocity;
-            }
+        for (std::size_t w = 0; w < scene_.walls.size(); ++w)
+            wall_travel_[w] += scene_.walls[w]->advance(options_.dt);
     }
 
-    long partner_id(const Contact<D>& c) const {
+    long partner_id(const contact_type& c) const {
         if (c.kind == PartnerKind::particle) return c.partner;
-        long offset = long(scene_.particles.size());
-        if (c.kind == PartnerKind::segment) offset += long(scene_.planes.size());
-        return offset + c.partner;
+        return long(scene_.particles.size()) + c.partner;
     }
 
-    std::string describe(const Contact<D>& c) const {
-        const char* kind = c.kind == PartnerKind::particle ? "particle"
-                           : c.kind == PartnerKind::plane  ? "plane"
-                                                           : "segment";
-        return "(particle " + std::to_string(c.particle) + ", " + kind + " " +
-               std::to_string(c.partner) + ")";
+    std::string describe(const contact_type& c) const {
+        if (c.kind == PartnerKind::particle)
+            return "(particle " + std::to_string(c.particle) + ", particle " +
+                   std::to_string(c.partner) + ")";
+        return "(particle " + std::to_string(c.particle) + ", " +
+               scene_.walls[std::size_t(c.partner)]->kind() + " " + std::to_string(c.partner) + ")";
     }
 
     std::string stable_step_note() const {
@@ -321,14 +512,18 @@ template <int D, class Law> class Solver {
     }
 
     Scene<D>& scene_;
-    Law law_;
+    Model model_;
     SolverOptions options_;
-    ContactList<D> contacts_, previous_; ///< this step's contacts and the last step's
+    ContactList<D, Model> contacts_, previous_, ended_; ///< this step's, the last step's, ended
+    std::vector<ContactWork> work_, ended_work_;        ///< energy increments (track_energy)
+    std::size_t cursor_ = 0;                            ///< merge position in previous_
+    std::vector<WallContact<D>> touched_;               ///< scratch of one wall's contacts
     geometry::BroadPhase<D> broad_;
-    std::vector<Vec<D>> reference_; ///< positions at the last pair-list build [m]
+    std::vector<std::pair<int, int>> wall_pairs_;
+    std::vector<double> wall_travel_; ///< how far each wall moved since the last build [m]
+    std::vector<Vec<D>> reference_;   ///< positions at the last pair-list build [m]
     long builds_ = 0;
     EnergyLedger ledger_;
-    double last_dashpot_power_ = 0.0, last_wall_power_ = 0.0;
     long step_ = 0;
 };
 

@@ -1,0 +1,91 @@
+// Materials of particles and walls, and the mixing rules that turn two materials into the
+// parameters of one contact (Yade's Ip2 stage: material x material -> pair parameters). A
+// contact model's sub-models read the fields they need and ignore the rest; a field a model
+// reads must be set (validate_material_pair refuses the pair otherwise). SI units.
+#pragma once
+
+#include "dem/contact_parameters.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace demefg::dem {
+
+struct Material {
+    /// Per-body normal and shear stiffness of the linear (Hooke) laws [N/m]; a contact takes
+    /// the series stiffness of its two bodies (thesis eq. 2.5-2.7). `rigid` (infinity) leaves
+    /// the partner's spring alone: a rigid wall.
+    double normal_stiffness = rigid;
+    double shear_stiffness = rigid;
+    /// Hertz-Mindlin elastic constants: shear modulus G [Pa] (`rigid` for a rigid body) and
+    /// Poisson's ratio nu in (-1, 0.5].
+    double shear_modulus = rigid;
+    double poisson_ratio = 0.0;
+    /// Coulomb friction coefficient mu >= 0 (a pair takes the smaller, thesis §2.2).
+    double friction = 0.0;
+    /// Rolling friction coefficient mu_r >= 0 (a pair takes the smaller).
+    double rolling_friction = 0.0;
+    /// Dashpot parameters (a pair takes the mean of its two materials): the critical damping
+    /// ratio zeta of the viscous dashpot [-], the stiffness-proportional beta [s], the
+    /// mass-velocity gamma_n [1/s] and the constant velocity coefficient eta_n [N s/m].
+    double damping_ratio = 0.0;
+    double stiffness_damping = 0.0;
+    double mass_velocity_damping = 0.0;
+    double velocity_damping = 0.0;
+};
+
+/// What the mixing rules see of the two sides of a contact: their materials, radii [m]
+/// (`rigid` for a wall) and masses [kg] (`rigid` for a fixed particle or a wall).
+struct MaterialPair {
+    const Material& a;
+    const Material& b;
+    double radius_a, radius_b;
+    double mass_a, mass_b;
+};
+
+/// The mean of a dashpot parameter of two materials.
+inline double mean_parameter(double a, double b) {
+    return 0.5 * (a + b);
+}
+
+/// PFC's Hertz-Mindlin rule: two deformable bodies take the mean G and nu; a rigid body
+/// (infinite G) contributes nothing, so the contact takes the other body's constants.
+struct MixedElasticConstants {
+    double shear_modulus; ///< [Pa]
+    double poisson_ratio; ///< [-]
+};
+inline MixedElasticConstants mix_elastic_constants(const Material& a, const Material& b) {
+    if (std::isinf(a.shear_modulus)) return {b.shear_modulus, b.poisson_ratio};
+    if (std::isinf(b.shear_modulus)) return {a.shear_modulus, a.poisson_ratio};
+    return {0.5 * (a.shear_modulus + b.shear_modulus), 0.5 * (a.poisson_ratio + b.poisson_ratio)};
+}
+
+/// Thrown when a pair parameter a sub-model needs is missing or out of range: names the
+/// sub-model, the parameter, its value and the allowed range.
+class MaterialError : public std::invalid_argument {
+  public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// A value as the refusals print it (%.6g; "inf" for a rigid body).
+inline std::string material_value_text(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
+/// Refuse a pair parameter outside (lower, inf) (or [lower, inf) when `closed`).
+inline void require_pair_parameter(const char* model, const char* parameter, double value,
+                                   double lower, bool closed) {
+    const bool ok = std::isfinite(value) && (closed ? value >= lower : value > lower);
+    if (!ok)
+        throw MaterialError(std::string(model) + ": " + parameter + " = " +
+                            material_value_text(value) + " of the contact is outside " +
+                            (closed ? "[" : "(") + material_value_text(lower) +
+                            ", inf) (set it on a material of the pair)");
+}
+
+} // namespace demefg::dem

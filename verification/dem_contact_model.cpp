@@ -1,0 +1,276 @@
+// Unit tests of the contact-model interface: the tangential sub-model alone with prescribed
+// kinematics (MercuryDPM style: cyclic shear at fixed normal force, a rigidly rotating pair),
+// the mixing rules from materials to pair parameters, the refusal of missing or negative
+// parameters, the run-time dispatch and its allow-list, and the per-contact energy
+// increments summing to the ledger.
+#define BOOST_TEST_MODULE dem_contact_model
+#include <boost/test/unit_test.hpp>
+
+#include "verification/support/checks.hpp"
+
+#include "dem/contact_model/dispatch.hpp"
+#include "dem/solver.hpp"
+
+#include <cmath>
+#include <string>
+
+using namespace demefg;
+using namespace demefg::dem;
+using demefg::verification::within;
+
+namespace {
+
+/// Kinematics of a contact with normal n and tangential relative velocity v_t, for dt.
+template <int D>
+ContactKinematics<D> sheared(const Vec<D>& n, const Vec<D>& v_t, double dt, double overlap) {
+    ContactKinematics<D> k;
+    k.normal = n;
+    k.relative_velocity = v_t;
+    k.overlap = overlap;
+    k.dt = dt;
+    return k;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(
+    cyclic_shear_dissipates_the_jenkins_loop_exactly,
+    *boost::unit_test::description(
+        "linear_history at fixed normal force N under a triangular tangential displacement of "
+        "amplitude A = 3 mu N / k_t: the force never exceeds mu N, equals it while sliding, and "
+        "each steady cycle dissipates 4 mu N (A - mu N / k_t) to round-off (1e-12), for "
+        "increments that do not divide the yield displacement.")) {
+    using T = tangential::LinearHistory;
+    const T::Pair pair{2.0e5, 0.4};
+    const double normal_force = 3.0, cap = pair.friction * normal_force;
+    const double yield = cap / pair.stiffness, amplitude = 3.0 * yield;
+    const int per_quarter = 37; // increments of A/37: the yield point falls inside a step
+    const double dt = 1e-6, du = amplitude / per_quarter, speed = du / dt;
+    T::History<3> h;
+    const Vec<3> n = Vec<3>::UnitZ(), t = Vec<3>::UnitX();
+    double slip = 0.0, worst_excess = 0.0;
+    std::vector<double> per_cycle;
+    // First quarter 0 -> A, then full cycles A -> -A -> A.
+    auto drive = [&](int steps, double direction) {
+        for (int s = 0; s < steps; ++s) {
+            const auto out = T::evaluate(
+                pair, sheared<3>(n, Vec<3>(direction * speed * t), dt, 1e-5), normal_force, h);
+            worst_excess = std::max(worst_excess, out.force.norm() - cap);
+            if (out.sliding) BOOST_TEST(within(out.force.norm(), cap, 1e-14));
+            BOOST_TEST(std::abs(out.force.dot(n)) == 0.0);
+            slip += out.slip_work;
+        }
+    };
+    drive(per_quarter, +1.0);
+    for (int cycle = 0; cycle < 3; ++cycle) {
+        const double before = slip;
+        drive(2 * per_quarter, -1.0);
+        drive(2 * per_quarter, +1.0);
+        per_cycle.push_back(slip - before);
+    }
+    BOOST_TEST(worst_excess <= 1e-15 * cap);
+    const double loop = 4.0 * cap * (amplitude - yield);
+    for (double w : per_cycle)
+        BOOST_TEST(within(w, loop, 1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_rigidly_rotating_pair_keeps_its_shear_force_rotated,
+    *boost::unit_test::description(
+        "a stuck contact whose normal turns with the pair (no relative motion at the contact "
+        "point) keeps |F_t| to round-off and its force turns with it: in 2D after 1000 steps of "
+        "1 mrad, F_t = R(1 rad) F_t(0) to 1e-12; in 3D for a turn in the plane of n and F_t.")) {
+    using T = tangential::LinearHistory;
+    const T::Pair pair{1.0e5, 0.5};
+    const double big_normal_force = 1e3; // the cap never acts
+    {
+        T::History<2> h;
+        h.spring = Vec<2>(2e-6, 0.0);
+        Vec<2> n(0.0, 1.0);
+        const auto first =
+            T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        const double angle = 1e-3;
+        Eigen::Matrix2d r;
+        r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+        tangential::TangentialForce<2> out = first;
+        for (int s = 0; s < 1000; ++s) {
+            n = r * n;
+            out = T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        }
+        Eigen::Matrix2d whole;
+        whole << std::cos(1.0), -std::sin(1.0), std::sin(1.0), std::cos(1.0);
+        BOOST_TEST(within(out.force.norm(), first.force.norm(), 1e-13));
+        BOOST_TEST((out.force - whole * first.force).norm() <= 1e-12 * first.force.norm());
+    }
+    {
+        T::History<3> h;
+        h.spring = Vec<3>(2e-6, 0.0, 0.0);
+        Vec<3> n = Vec<3>::UnitZ();
+        const auto first =
+            T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        const Eigen::Matrix3d r = Eigen::AngleAxisd(1e-3, Vec<3>::UnitY()).toRotationMatrix();
+        tangential::TangentialForce<3> out = first;
+        for (int s = 0; s < 1000; ++s) {
+            n = r * n;
+            out = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        }
+        const Eigen::Matrix3d whole = Eigen::AngleAxisd(1.0, Vec<3>::UnitY()).toRotationMatrix();
+        BOOST_TEST(within(out.force.norm(), first.force.norm(), 1e-13));
+        BOOST_TEST((out.force - whole * first.force).norm() <= 1e-12 * first.force.norm());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    pair_parameters_follow_the_mixing_rules,
+    *boost::unit_test::description(
+        "pair parameters from two materials: series normal and shear stiffness (a rigid wall "
+        "leaves the particle's), mu = min, damping ratio the mean, k_H from the mean G and nu "
+        "and R~ (the wall: the particle's own), m_c with a fixed partner = the moving mass.")) {
+    using M = ContactModel<normal::Hooke, damping::Viscous, tangential::LinearHistory>;
+    Material a, b, wall;
+    a.normal_stiffness = 3e5;
+    b.normal_stiffness = 6e5;
+    a.shear_stiffness = 1e5;
+    b.shear_stiffness = 1e5;
+    a.friction = 0.5;
+    b.friction = 0.3;
+    a.damping_ratio = 0.2;
+    b.damping_ratio = 0.4;
+    wall.damping_ratio = 0.2;
+    const M model{};
+    const auto ab = model.prepare(MaterialPair{a, b, 1e-3, 2e-3, 2.0, 2.0});
+    BOOST_TEST(within(ab.normal.stiffness, 2e5, 1e-15));
+    BOOST_TEST(within(ab.tangential.stiffness, 5e4, 1e-15));
+    BOOST_TEST(ab.tangential.friction == 0.3);
+    BOOST_TEST(within(ab.damping.damping_ratio, 0.3, 1e-15));
+    BOOST_TEST(ab.effective_mass == 1.0);
+    const auto aw = model.prepare(MaterialPair{a, wall, 1e-3, rigid, 2.0, rigid});
+    BOOST_TEST(aw.normal.stiffness == 3e5);
+    BOOST_TEST(aw.effective_mass == 2.0);
+    BOOST_TEST(aw.damping.damping_ratio == 0.2);
+
+    Material g1, g2;
+    g1.shear_modulus = 2e9;
+    g1.poisson_ratio = 0.2;
+    g2.shear_modulus = 4e9;
+    g2.poisson_ratio = 0.3;
+    const normal::Hertz hertz{};
+    const double r1 = 1e-3, r2 = 3e-3;
+    BOOST_TEST(within(hertz.prepare(MaterialPair{g1, g2, r1, r2, 1, 1}).hertz_stiffness,
+                      hertz_stiffness_pfc(3e9, 0.25, 2 * r1 * r2 / (r1 + r2)), 1e-14));
+    BOOST_TEST(within(hertz.prepare(MaterialPair{g1, wall, r1, rigid, 1, rigid}).hertz_stiffness,
+                      hertz_stiffness_pfc(2e9, 0.2, r1), 1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_missing_or_negative_pair_parameter_is_refused_naming_it,
+    *boost::unit_test::description(
+        "the solver refuses, before the first step, a scene whose materials leave a parameter "
+        "the model reads unset or out of range (two rigid bodies for hooke, a negative friction, "
+        "a negative damping ratio, a material index that does not exist), naming the sub-model, "
+        "the parameter and the value.")) {
+    using M = ContactModel<normal::Hooke, damping::Viscous, tangential::LinearHistory>;
+    auto scene_with = [](Material m) {
+        Scene<2> s;
+        s.materials = {m};
+        s.particles.add(Vec<2>(0, 0), Vec<2>::Zero(), 0.01, 1.0);
+        s.particles.add(Vec<2>(0.05, 0), Vec<2>::Zero(), 0.01, 1.0);
+        return s;
+    };
+    Material good;
+    good.normal_stiffness = 1e5;
+    good.shear_stiffness = 1e5;
+    good.friction = 0.5;
+    SolverOptions o;
+    o.dt = 1e-5;
+    auto message = [&](Material m) -> std::string {
+        auto s = scene_with(m);
+        try {
+            Solver<2, M> solver(s, M{}, o);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "";
+    };
+    BOOST_TEST(message(good).empty());
+    Material no_stiffness = good;
+    no_stiffness.normal_stiffness = rigid;
+    BOOST_TEST(message(no_stiffness).find("hooke: normal_stiffness = inf") != std::string::npos);
+    Material negative_friction = good;
+    negative_friction.friction = -0.1;
+    BOOST_TEST(message(negative_friction).find("linear_history: friction = -0.1") !=
+               std::string::npos);
+    Material negative_damping = good;
+    negative_damping.damping_ratio = -0.2;
+    BOOST_TEST(message(negative_damping).find("viscous: damping_ratio = -0.2") !=
+               std::string::npos);
+    auto s = scene_with(good);
+    s.particles.material[1] = 3;
+    BOOST_CHECK_THROW((Solver<2, M>(s, M{}, o)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(
+    dispatch_compiles_each_allowed_model_and_refuses_the_rest,
+    *boost::unit_test::description(
+        "with_contact_model maps run-time names to the compiled model (its sub-models and "
+        "scene-wide options set) and refuses a combination outside the allow-list, naming it "
+        "and listing the allowed ones.")) {
+    ContactModelSpec spec;
+    spec.normal = "hertz";
+    spec.damping = "viscous";
+    spec.tension = TensionPolicy::no_tension;
+    spec.dashpot_stiffness = damping::DashpotStiffness::secant;
+    const std::string name = with_contact_model<FrictionlessModels>(spec, [](const auto& m) {
+        BOOST_TEST((m.tension == TensionPolicy::no_tension));
+        return m.name();
+    });
+    BOOST_TEST(name == "hertz/viscous/none/none/no_tension");
+    spec.tangential = "linear_history";
+    try {
+        with_contact_model<FrictionlessModels>(spec, [](const auto&) {});
+        BOOST_FAIL("a model outside the allow-list was accepted");
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        BOOST_TEST(what.find("hertz/viscous/linear_history/none") != std::string::npos);
+        BOOST_TEST(what.find("allowed: hooke/none/none/none") != std::string::npos);
+    }
+    BOOST_TEST(with_contact_model<DampingVariants<tangential::LinearHistory>>(
+        spec, [](const auto& m) { return std::decay_t<decltype(m)>::frictional; }));
+}
+
+BOOST_AUTO_TEST_CASE(
+    contact_energy_increments_sum_to_the_ledger,
+    *boost::unit_test::description(
+        "in a damped 2D pile of discs falling on a floor (contacts opening and closing), at "
+        "every step the per-contact dashpot increments of the open and the ended contacts sum "
+        "to the ledger's dashpot increment (to 1e-14 of the total), and the totals balance.")) {
+    Scene<2> scene;
+    Material grain, floor;
+    grain.normal_stiffness = floor.normal_stiffness = 2e5;
+    grain.damping_ratio = floor.damping_ratio = 0.3;
+    scene.materials = {grain, floor};
+    scene.gravity = Vec<2>(0, -9.81);
+    for (int i = 0; i < 12; ++i)
+        scene.particles.add(Vec<2>(0.021 * (i % 4) + 0.001 * (i / 4), 0.011 + 0.0205 * (i / 4)),
+                            Vec<2>(0.0, -0.2 * (i % 3)), 0.01, 0.3);
+    scene.add_plane(Vec<2>::Zero(), Vec<2>::UnitY(), Vec<2>::Zero(), 1);
+    SolverOptions o;
+    o.dt = 0.02 * std::sqrt(0.3 / 2e5);
+    Solver<2, ContactModel<normal::Hooke, damping::Viscous>> solver(scene, {}, o);
+    double before = 0.0, worst = 0.0;
+    long ended = 0;
+    for (int n = 0; n < 20000; ++n) {
+        solver.step();
+        double sum = 0.0;
+        for (const auto& w : solver.contact_work())
+            sum += w.dashpot;
+        for (const auto& w : solver.ended_work())
+            sum += w.dashpot;
+        ended += long(solver.ended_contacts().size());
+        worst = std::max(worst, std::abs(solver.energy().dashpot - before - sum));
+        before = solver.energy().dashpot;
+    }
+    BOOST_TEST(ended > 0);
+    BOOST_TEST(solver.energy().dashpot > 0.0);
+    BOOST_TEST(worst <= 1e-14 * solver.energy().dashpot);
+}
