@@ -274,8 +274,11 @@ BOOST_AUTO_TEST_CASE(energy_balances_to_the_integration_tolerance,
     const ObliqueContactInput proportional =
         struck(hertz_mindlin_contact(OdeDashpot::stiffness_proportional, 1e-6, ParticleShape::disc),
                0.5, 0.3 * impact_speed, 0.0, 9.81);
+    ObliqueContactInput mid_overlap = hooke;
+    mid_overlap.lever_arm = LeverArm::mid_overlap;
     const Case cases[] = {
         {"hooke viscous + linear_history", hooke, smooth_ode_rel},
+        {"hooke viscous + linear_history, lever arm R - delta/2", mid_overlap, smooth_ode_rel},
         {"hertz + mindlin", mindlin, hertz_ode_rel},
         {"hertz viscous + mindlin", tsuji, hertz_ode_rel},
         {"hertz stiffness-proportional + mindlin, gravity", proportional, hertz_ode_rel}};
@@ -292,6 +295,31 @@ BOOST_AUTO_TEST_CASE(energy_balances_to_the_integration_tolerance,
         balance.check(e.imbalance / e.initial_kinetic, 0.0, c.name);
         BOOST_TEST(e.slip_dissipation >= -c.rel * e.initial_kinetic, c.name);
     }
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_mid_overlap_lever_arm_changes_the_rebound_by_at_most_the_overlap_ratio,
+    *boost::unit_test::description(
+        "the lever arm R - delta/2 (LAMMPS's and PFC's contact point) instead of R changes the "
+        "rebound spin and tangential velocity of a stick-slip impact, by less than delta_max/R "
+        "relative (the arm's largest relative change; 0.058 in this soft contact), and leaves the "
+        "normal rebound alone")) {
+    const ObliqueContactInput fixed =
+        struck(hooke_contact(0.0, 2.0 / 7.0, ParticleShape::solid_sphere), 0.3, 0.5 * impact_speed);
+    ObliqueContactInput mid = fixed;
+    mid.lever_arm = LeverArm::mid_overlap;
+    const ObliqueContactResult a = solve_oblique_contact_ode(fixed);
+    const ObliqueContactResult b = solve_oblique_contact_ode(mid);
+    const double ratio = impact_speed * std::sqrt(sphere_mass / normal_stiffness) / sphere_radius;
+    const double spin_change = std::abs(b.spin - a.spin) / std::abs(a.spin);
+    const double velocity_change =
+        std::abs(b.tangential_velocity - a.tangential_velocity) / std::abs(a.tangential_velocity);
+    BOOST_TEST_MESSAGE("delta_max/R " << ratio << ": spin change " << spin_change
+                                      << ", tangential velocity change " << velocity_change);
+    BOOST_TEST(spin_change > 1e-6);
+    BOOST_TEST(spin_change < ratio);
+    BOOST_TEST(velocity_change < ratio);
+    BOOST_TEST(std::abs(b.restitution_coefficient - a.restitution_coefficient) <= 1e-9);
 }
 
 BOOST_AUTO_TEST_CASE(the_contact_starts_in_slip_when_the_spring_outruns_the_cap,

@@ -90,6 +90,7 @@ struct ObliqueModel {
     double friction = 0.0;
     double radius = 0.0;
     double inertia_factor = 0.0;
+    LeverArm lever_arm = LeverArm::fixed;
     ContactRegime regime = ContactRegime::stick;
     double slip_direction = 1.0; ///< s = +-1 in slip
 
@@ -99,8 +100,14 @@ struct ObliqueModel {
     double compressive_force(double delta, double rate) const {
         return std::max(normal.force(delta, rate), 0.0);
     }
-    /// u = v_t - R omega [m/s].
-    double slip(const double* y) const { return y[centre_velocity] - radius * y[spin_rate]; }
+    /// The distance from the centre to where F_t acts [m] (LeverArm).
+    double arm(double delta) const {
+        return lever_arm == LeverArm::mid_overlap ? radius - 0.5 * delta : radius;
+    }
+    /// u = v_t - arm omega [m/s].
+    double slip(const double* y) const {
+        return y[centre_velocity] - arm(y[overlap]) * y[spin_rate];
+    }
     /// The spring force: the state in stick, the cap -mu N s in slip [N].
     double spring(const double* y) const {
         if (regime == ContactRegime::stick) return y[spring_force];
@@ -137,7 +144,7 @@ int oblique_rhs(double /*t*/, N_Vector y_vector, N_Vector ydot_vector, void* use
     ydot[overlap_rate] = model.normal.acceleration(delta, rate);
     ydot[spring_force] = stick ? -model.tangential.tangent_stiffness(delta) * u : 0.0;
     ydot[centre_velocity] = tangential_force / model.mass();
-    ydot[spin_rate] = -model.radius * tangential_force / model.inertia();
+    ydot[spin_rate] = -model.arm(delta) * tangential_force / model.inertia();
     ydot[normal_dissipation] = model.normal.dashpot_rate(delta) * rate * rate;
     ydot[normal_impulse] = model.compressive_force(delta, rate);
     // friction work on the body, -F_t u = mu N s u (slip); the stiffness change of the
@@ -211,6 +218,8 @@ void validate(const ObliqueContactInput& input) {
     require(std::isfinite(input.tangential_velocity), "tangential_velocity",
             input.tangential_velocity, "(-inf, inf)");
     require(std::isfinite(input.spin), "spin", input.spin, "(-inf, inf)");
+    require(input.lever_arm == LeverArm::fixed || input.lever_arm == LeverArm::mid_overlap,
+            "lever_arm", static_cast<double>(input.lever_arm), "{fixed, mid_overlap}");
 }
 
 ObliqueModel make_model(const ObliqueContactInput& input) {
@@ -220,6 +229,7 @@ ObliqueModel make_model(const ObliqueContactInput& input) {
     model.friction = input.friction;
     model.radius = input.radius;
     model.inertia_factor = input.inertia_factor;
+    model.lever_arm = input.lever_arm;
     return model;
 }
 

@@ -88,6 +88,13 @@ enum class TangentialSpring { linear_history, mindlin };
 
 enum class ContactRegime { stick, slip };
 
+/// Where the tangential force acts: at distance R from the centre (`fixed`, the rigid-body
+/// convention), or at the middle of the overlap, R - delta/2 (`mid_overlap`, the contact point
+/// LAMMPS and PFC take). With mid_overlap the slip is u = v_t - (R - delta/2) omega and the
+/// torque -(R - delta/2) F_t; the moment of inertia stays kappa m R^2, and the energy
+/// identity holds unchanged (the power of F_t on the body is F_t u either way).
+enum class LeverArm { fixed, mid_overlap };
+
 struct ObliqueContactInput {
     /// The normal law, body mass, approach speed V, gravity and relative tolerance, as for
     /// solve_contact_ode. tension must be `full`; end_variable is not used (t throughout).
@@ -100,6 +107,7 @@ struct ObliqueContactInput {
     double inertia_factor = 0.0;      ///< kappa = I/(m R^2) [-] in (0, 1]
     double tangential_velocity = 0.0; ///< v_t [m/s] of the centre at touch
     double spin = 0.0;                ///< omega [rad/s] about n x t at touch
+    LeverArm lever_arm = LeverArm::fixed;
 };
 
 /// One stick/slip switch.
