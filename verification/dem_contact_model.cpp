@@ -274,3 +274,75 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(solver.energy().dashpot > 0.0);
     BOOST_TEST(worst <= 1e-14 * solver.energy().dashpot);
 }
+
+namespace {
+
+/// Worst |E_total(t) - E_total(t_1)| over an oblique damped stick-slip impact, relative to
+/// the incident kinetic energy, at dt = T_c / steps.
+template <int D> double frictional_ledger_drift(double steps) {
+    using M = ContactModel<normal::Hooke, damping::Viscous, tangential::LinearHistory>;
+    const double r = 5e-3, m = particle_mass<D>(2600.0, r),
+                 k = 1e5 * m / particle_mass<3>(2600.0, r);
+    const double speed = 2.5, dt = M_PI * std::sqrt(m / k) / steps;
+    Scene<D> scene;
+    Material body, wall;
+    body.normal_stiffness = k;
+    body.shear_stiffness = 2.0 / 7.0 * k;
+    body.friction = wall.friction = 0.3;
+    body.damping_ratio = wall.damping_ratio = 0.2;
+    scene.materials = {body, wall};
+    const Vec<D> up = Vec<D>::Unit(D - 1), along = Vec<D>::Unit(0);
+    scene.particles.add((r + 3.5 * dt * speed) * up, 0.5 * speed * along - speed * up, r, m);
+    scene.add_plane(Vec<D>::Zero(), up, Vec<D>::Zero(), 1);
+    SolverOptions o;
+    o.dt = dt;
+    Solver<D, M> solver(scene, M{}, o);
+    solver.step();
+    const double e0 = solver.energy().total(), k0 = 0.5 * m * 1.25 * speed * speed;
+    double worst = 0.0;
+    bool touched = false;
+    for (long n = 0; n < long(20 * steps); ++n) {
+        solver.step();
+        worst = std::max(worst, std::abs(solver.energy().total() - e0));
+        touched = touched || !solver.contacts().empty();
+        if (touched && solver.contacts().empty()) break;
+    }
+    BOOST_TEST(solver.energy().slip > 0.0);
+    BOOST_TEST(solver.energy().rotational > 0.0);
+    return worst / k0;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(
+    the_frictional_ledger_balances_to_second_order_in_dt,
+    *boost::unit_test::description(
+        "an oblique damped impact that sticks, slips and sticks again (hooke + viscous + "
+        "linear_history, spin): translational and rotational kinetic, normal and shear strain, "
+        "dashpot and slip sum to a constant up to a drift that falls at observed order 2 (band "
+        "[1.8, 2.3]) over dt = T_c/50 ... T_c/800, in 3D and 2D; at T_c/800 below 1e-5 of the "
+        "incident energy.")) {
+    for (int dimension : {3, 2}) {
+        std::vector<double> dt, drift;
+        for (double steps : {50.0, 100.0, 200.0, 400.0, 800.0}) {
+            dt.push_back(1.0 / steps);
+            drift.push_back(dimension == 3 ? frictional_ledger_drift<3>(steps)
+                                           : frictional_ledger_drift<2>(steps));
+        }
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (std::size_t i = 0; i < dt.size(); ++i) {
+            const double x = std::log(dt[i]), y = std::log(drift[i]);
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            sxy += x * y;
+        }
+        const double n = double(dt.size());
+        const double order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        BOOST_TEST_MESSAGE(dimension << "D ledger drift " << drift.front() << " ... "
+                                     << drift.back() << ", observed order " << order);
+        BOOST_TEST(order >= 1.8);
+        BOOST_TEST(order <= 2.3);
+        BOOST_TEST(drift.back() <= 1e-5);
+    }
+}

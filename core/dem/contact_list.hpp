@@ -9,11 +9,21 @@
 #include "dem/contact_model/contact_model.hpp"
 #include "geometry/vec.hpp"
 
+#include <type_traits>
 #include <vector>
 
 namespace demefg::dem {
 
 enum class PartnerKind : unsigned char { particle, wall };
+
+/// The friction part of a contact's energy bookkeeping, kept only by frictional models: the
+/// power of the tangential force on the pair at the last integer level [W] and the shear
+/// spring's energy there [J].
+struct FrictionLedger {
+    double power = 0.0;
+    double strain = 0.0;
+};
+struct NoFrictionLedger {};
 
 /// The key and state of one contact under the contact model `Model`.
 template <int D, class Model> struct Contact {
@@ -32,6 +42,8 @@ template <int D, class Model> struct Contact {
     /// Energy bookkeeping (track_energy): the dashpot's and the wall's power at the last
     /// integer level [W], for the trapezoid of the next step.
     double dashpot_power = 0.0, wall_power = 0.0;
+    [[no_unique_address]] std::conditional_t<Model::frictional, FrictionLedger, NoFrictionLedger>
+        friction_ledger;
 
     /// Contact point (mid-overlap, on the line from the particle's centre along -normal) [m].
     Vec<D> point(const Vec<D>& particle_centre, double particle_radius) const {
@@ -45,6 +57,10 @@ template <int D, class Model> struct Contact {
 struct ContactWork {
     double dashpot = 0.0;
     double boundary = 0.0;
+    /// Frictional models: the work the tangential force took from the pair in the step
+    /// (trapezoidal, as the dashpot's) less what the shear spring stored; the slip
+    /// dissipation as the ledger books it.
+    double slip = 0.0;
 };
 
 template <int D, class Model> using ContactList = std::vector<Contact<D, Model>>;

@@ -2,8 +2,13 @@
 // at a time level, and what left it. Their sum stays equal to the initial energy up to the
 // integrator's error (a test). All energies in J (2D: per thickness of the scene). The
 // dissipated and boundary terms are sums of per-contact increments the solver computes once
-// (Contact::dashpot_work, ::boundary_work, ::slip_work), so a case that splits them by
-// contact adds up to these totals.
+// (Solver::contact_work, ::ended_work), so a case that splits them by contact adds up to
+// these totals. Each is a trapezoid of the contact's power between the integer levels, with
+// the velocities at the levels (v^n the mean of the half steps): the balance then holds to
+// second order in dt. Slip is booked as the work the tangential force takes from the pair
+// less what the shear spring stores (a contact that ends releases its spring's energy into
+// slip); the sub-model's own slip_work is the Jenkins element's along the step's
+// displacement path, which lags the leapfrog's work by half a step (first order).
 #pragma once
 
 namespace demefg::dem {

@@ -319,6 +319,7 @@ template <int D, class Model> class Solver {
             c.steps_in_contact = before.steps_in_contact + 1;
             c.dashpot_power = before.dashpot_power;
             c.wall_power = before.wall_power;
+            c.friction_ledger = before.friction_ledger;
         } else {
             c.pair = model_.prepare(material_pair(c));
             c.steps_in_contact = 1;
@@ -449,11 +450,8 @@ template <int D, class Model> class Solver {
             const double dashpot_power = c.force.dashpot * (-(vi - vj).dot(c.normal));
             double wall_power = 0.0;
             if (c.kind == PartnerKind::wall) wall_power = c.force.total * c.normal.dot(vj);
-            if constexpr (Model::frictional) {
-                tangential_strain += c.tangential.strain_energy;
-                if (accumulate) slip += c.tangential.slip_work;
+            if constexpr (Model::frictional)
                 if (c.kind == PartnerKind::wall) wall_power += c.tangential.force.dot(vj);
-            }
             ContactWork& w = work_[k];
             w.dashpot = accumulate ? half_dt * (c.dashpot_power + dashpot_power) : 0.0;
             w.boundary = accumulate ? half_dt * (c.wall_power + wall_power) : 0.0;
@@ -461,6 +459,26 @@ template <int D, class Model> class Solver {
             boundary += w.boundary;
             c.dashpot_power = dashpot_power;
             c.wall_power = wall_power;
+            if constexpr (Model::frictional) {
+                // Power the pair loses to the tangential force: -F_t . (relative velocity of
+                // the contact point at level n, spins included).
+                const double arm_i = p.radius[si] - 0.5 * c.overlap;
+                Vec<D> u = vi + spin_cross<D>(mid_spin(si), Vec<D>(-arm_i * c.normal)) - vj;
+                if (c.kind == PartnerKind::particle) {
+                    const auto sj = std::size_t(c.partner);
+                    const double arm_j = p.radius[sj] - 0.5 * c.overlap;
+                    u -= spin_cross<D>(mid_spin(sj), Vec<D>(arm_j * c.normal));
+                }
+                const double power = -c.tangential.force.dot(u);
+                const double strain_now = c.tangential.strain_energy;
+                w.slip = accumulate ? half_dt * (c.friction_ledger.power + power) -
+                                          (strain_now - c.friction_ledger.strain)
+                                    : 0.0;
+                slip += w.slip;
+                tangential_strain += strain_now;
+                c.friction_ledger.power = power;
+                c.friction_ledger.strain = strain_now;
+            }
         }
         for (std::size_t k = 0; k < ended_.size(); ++k) {
             ContactWork& w = ended_work_[k];
@@ -468,6 +486,13 @@ template <int D, class Model> class Solver {
             w.boundary = accumulate ? half_dt * ended_[k].wall_power : 0.0;
             dashpot += w.dashpot;
             boundary += w.boundary;
+            if constexpr (Model::frictional) {
+                // The closing half of the trapezoid, and the spring's energy, which leaves
+                // with the contact.
+                const auto& f = ended_[k].friction_ledger;
+                w.slip = accumulate ? half_dt * f.power + f.strain : 0.0;
+                slip += w.slip;
+            }
         }
         ledger_.dashpot += dashpot;
         ledger_.boundary_work += boundary;
@@ -477,6 +502,13 @@ template <int D, class Model> class Solver {
         ledger_.potential = potential;
         ledger_.strain = strain;
         ledger_.tangential_strain = tangential_strain;
+    }
+
+    /// omega^n = (omega^{n-1/2} + omega^{n+1/2})/2, valid inside update_ledger.
+    Spin<D> mid_spin(std::size_t i) const {
+        const auto& p = scene_.particles;
+        if (p.fixed[i]) return p.angular_velocity[i];
+        return p.angular_velocity[i] - 0.5 * options_.dt * p.torque[i] / p.inertia[i];
     }
 
     /// v^n = (v^{n-1/2} + v^{n+1/2})/2, valid inside update_ledger (after the kick).
