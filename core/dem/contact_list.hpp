@@ -16,12 +16,14 @@ namespace demefg::dem {
 
 enum class PartnerKind : unsigned char { particle, wall };
 
-/// The friction part of a contact's energy bookkeeping, kept only by frictional models: the
-/// power of the tangential force on the pair at the last integer level [W] and the shear
-/// spring's energy there [J].
+/// The friction part of a contact's energy bookkeeping, kept only by models with spin: the
+/// power the tangential force and the rolling torque take from the pair at the last integer
+/// level [W] and the energies of the shear and rolling springs there [J].
 struct FrictionLedger {
     double power = 0.0;
     double strain = 0.0;
+    double rolling_power = 0.0;
+    double rolling_strain = 0.0;
 };
 struct NoFrictionLedger {};
 
@@ -37,12 +39,13 @@ template <int D, class Model> struct Contact {
     typename Model::Pair pair;      ///< parameters, from the materials when the contact opened
     NormalForce force;              ///< the normal part of this step's evaluation
     [[no_unique_address]] typename Model::tangential_type::template Output<D> tangential;
+    [[no_unique_address]] typename Model::rolling_type::template Output<D> rolling;
     [[no_unique_address]] typename Model::template History<D> history; ///< kept across steps
     long steps_in_contact = 0; ///< consecutive steps this pair has been in contact
     /// Energy bookkeeping (track_energy): the dashpot's and the wall's power at the last
     /// integer level [W], for the trapezoid of the next step.
     double dashpot_power = 0.0, wall_power = 0.0;
-    [[no_unique_address]] std::conditional_t<Model::frictional, FrictionLedger, NoFrictionLedger>
+    [[no_unique_address]] std::conditional_t<Model::needs_spin, FrictionLedger, NoFrictionLedger>
         friction_ledger;
 
     /// Contact point (mid-overlap, on the line from the particle's centre along -normal) [m].
@@ -61,6 +64,9 @@ struct ContactWork {
     /// (trapezoidal, as the dashpot's) less what the shear spring stored; the slip
     /// dissipation as the ledger books it.
     double slip = 0.0;
+    /// Models with rolling resistance: the same for the rolling torque (its dashpot and its
+    /// plastic rotation together).
+    double rolling = 0.0;
 };
 
 template <int D, class Model> using ContactList = std::vector<Contact<D, Model>>;

@@ -21,13 +21,15 @@ struct EnergyLedger {
     double tangential_strain = 0.0; ///< stored in the shear springs
     double dashpot = 0.0;           ///< dissipated by the normal dashpots so far (>= 0)
     double slip = 0.0;              ///< dissipated by Coulomb sliding so far (>= 0)
+    double rolling_strain = 0.0;    ///< stored in the rolling springs
+    double rolling = 0.0;           ///< dissipated by rolling resistance so far (>= 0)
     double boundary_work = 0.0;     ///< work done on the particles by moving walls so far
 
     /// Everything in the scene plus everything that left it, minus the work put in by walls:
     /// constant in exact arithmetic.
     double total() const {
-        return kinetic + rotational + potential + strain + tangential_strain + dashpot + slip -
-               boundary_work;
+        return kinetic + rotational + potential + strain + tangential_strain + dashpot + slip +
+               rolling_strain + rolling - boundary_work;
     }
 };
 

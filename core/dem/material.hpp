@@ -26,8 +26,10 @@ struct Material {
     double poisson_ratio = 0.0;
     /// Coulomb friction coefficient mu >= 0 (a pair takes the smaller, thesis §2.2).
     double friction = 0.0;
-    /// Rolling friction coefficient mu_r >= 0 (a pair takes the smaller).
+    /// Rolling friction coefficient mu_r >= 0 (a pair takes the smaller) and the rolling
+    /// dashpot's ratio eta_r >= 0 (a pair takes the mean): Ai et al. (2011) model C.
     double rolling_friction = 0.0;
+    double rolling_damping = 0.0;
     /// Dashpot parameters (a pair takes the mean of its two materials): the critical damping
     /// ratio zeta of the viscous dashpot [-], the stiffness-proportional beta [s], the
     /// mass-velocity gamma_n [1/s] and the constant velocity coefficient eta_n [N s/m].
@@ -38,12 +40,14 @@ struct Material {
 };
 
 /// What the mixing rules see of the two sides of a contact: their materials, radii [m]
-/// (`rigid` for a wall) and masses [kg] (`rigid` for a fixed particle or a wall).
+/// (`rigid` for a wall), masses [kg] (`rigid` for a fixed particle or a wall) and moments of
+/// inertia about their centres [kg m^2].
 struct MaterialPair {
     const Material& a;
     const Material& b;
     double radius_a, radius_b;
     double mass_a, mass_b;
+    double inertia_a = 0.0, inertia_b = 0.0;
 };
 
 /// The mean of a dashpot parameter of two materials.

@@ -338,10 +338,12 @@ template <int D, class Model> class Solver {
             // Branch vectors from each centre to the contact point (on the line of centres).
             v_particle +=
                 spin_cross<D>(p.angular_velocity[si], Vec<D>(-kin.branch_length * g.normal));
+            kin.relative_spin = p.angular_velocity[si];
             if (kind == PartnerKind::particle) {
                 kin.partner_branch = p.radius[sj] - 0.5 * g.overlap;
                 v_partner +=
                     spin_cross<D>(p.angular_velocity[sj], Vec<D>(kin.partner_branch * g.normal));
+                kin.relative_spin -= p.angular_velocity[sj];
             }
         }
         kin.relative_velocity = v_particle - v_partner;
@@ -351,6 +353,7 @@ template <int D, class Model> class Solver {
         auto out = model_.evaluate(kin, c.pair, c.history);
         c.force = out.normal;
         c.tangential = out.tangential;
+        c.rolling = out.rolling;
         check_contact(c);
         // Forces and torques on both bodies.
         p.force[si] += c.force.total * g.normal;
@@ -363,6 +366,10 @@ template <int D, class Model> class Solver {
                 p.force[sj] -= ft;
                 p.torque[sj] += moment_of<D>(Vec<D>(kin.partner_branch * g.normal), Vec<D>(-ft));
             }
+        }
+        if constexpr (Model::rolling_type::active) {
+            p.torque[si] += c.rolling.torque;
+            if (kind == PartnerKind::particle) p.torque[sj] -= c.rolling.torque;
         }
         contacts_.push_back(c);
     }
@@ -377,13 +384,17 @@ template <int D, class Model> class Solver {
                                 p.radius[si],
                                 rigid,
                                 p.mass[si],
+                                rigid,
+                                p.inertia[si],
                                 rigid};
         return MaterialPair{a,
                             scene_.materials[std::size_t(p.material[sj])],
                             p.radius[si],
                             p.radius[sj],
                             p.fixed[si] ? rigid : p.mass[si],
-                            p.fixed[sj] ? rigid : p.mass[sj]};
+                            p.fixed[sj] ? rigid : p.mass[sj],
+                            p.fixed[si] ? rigid : p.inertia[si],
+                            p.fixed[sj] ? rigid : p.inertia[sj]};
     }
 
     void check_contact(const contact_type& c) const {
@@ -435,6 +446,7 @@ template <int D, class Model> class Solver {
         const bool accumulate = step_ > 0;
         const auto& p = scene_.particles;
         double strain = 0.0, tangential_strain = 0.0, dashpot = 0.0, boundary = 0.0, slip = 0.0;
+        double rolling = 0.0, rolling_strain = 0.0;
         work_.resize(contacts_.size());
         ended_work_.resize(ended_.size());
         for (std::size_t k = 0; k < contacts_.size(); ++k) {
@@ -479,6 +491,20 @@ template <int D, class Model> class Solver {
                 c.friction_ledger.power = power;
                 c.friction_ledger.strain = strain_now;
             }
+            if constexpr (Model::rolling_type::active) {
+                // Power the pair loses to the rolling torque: -M . (omega_i - omega_j) at level n.
+                Spin<D> relative = mid_spin(si);
+                if (c.kind == PartnerKind::particle) relative -= mid_spin(std::size_t(c.partner));
+                const double power = -spin_dot<D>(c.rolling.torque, relative);
+                const double strain_now = c.rolling.strain_energy;
+                w.rolling = accumulate ? half_dt * (c.friction_ledger.rolling_power + power) -
+                                             (strain_now - c.friction_ledger.rolling_strain)
+                                       : 0.0;
+                rolling += w.rolling;
+                rolling_strain += strain_now;
+                c.friction_ledger.rolling_power = power;
+                c.friction_ledger.rolling_strain = strain_now;
+            }
         }
         for (std::size_t k = 0; k < ended_.size(); ++k) {
             ContactWork& w = ended_work_[k];
@@ -493,10 +519,17 @@ template <int D, class Model> class Solver {
                 w.slip = accumulate ? half_dt * f.power + f.strain : 0.0;
                 slip += w.slip;
             }
+            if constexpr (Model::rolling_type::active) {
+                const auto& f = ended_[k].friction_ledger;
+                w.rolling = accumulate ? half_dt * f.rolling_power + f.rolling_strain : 0.0;
+                rolling += w.rolling;
+            }
         }
         ledger_.dashpot += dashpot;
         ledger_.boundary_work += boundary;
         ledger_.slip += slip;
+        ledger_.rolling += rolling;
+        ledger_.rolling_strain = rolling_strain;
         ledger_.kinetic = kinetic;
         ledger_.rotational = rotational;
         ledger_.potential = potential;

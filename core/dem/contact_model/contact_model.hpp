@@ -68,6 +68,7 @@ struct ContactModel {
     template <int D> struct Output {
         NormalForce normal;
         [[no_unique_address]] typename Tangential::template Output<D> tangential;
+        [[no_unique_address]] typename Rolling::template Output<D> rolling;
     };
 
     /// The names of the sub-models, as the command line and the LAMMPS export spell them.
@@ -94,7 +95,8 @@ struct ContactModel {
     }
 
     /// Evaluate the contact: normal spring, dashpot, clamp; then the tangential force
-    /// against the Coulomb limit of the clamped normal force.
+    /// against the Coulomb limit of the clamped normal force, and the rolling torque against
+    /// its limit.
     template <int D>
     Output<D> evaluate(const ContactKinematics<D>& k, const Pair& p, History<D>& h) const {
         Output<D> out;
@@ -114,6 +116,8 @@ struct ContactModel {
         }
         if constexpr (Tangential::active)
             out.tangential = Tangential::evaluate(p.tangential, k, f.total, h.tangential);
+        if constexpr (Rolling::active)
+            out.rolling = Rolling::evaluate(p.rolling, k, f.total, f.tangent_stiffness, h.rolling);
         return out;
     }
 };

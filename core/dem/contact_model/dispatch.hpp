@@ -19,7 +19,7 @@ struct ContactModelSpec {
     std::string damping =
         "none"; ///< none | viscous | stiffness_proportional | mass_velocity | velocity
     std::string tangential = "none"; ///< none | linear_history
-    std::string rolling = "none";    ///< none
+    std::string rolling = "none";    ///< none | epsd
     TensionPolicy tension = TensionPolicy::full;
     damping::DashpotStiffness dashpot_stiffness = damping::DashpotStiffness::tangent;
 

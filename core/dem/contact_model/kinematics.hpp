@@ -4,6 +4,7 @@
 // is exactly the relative displacement of the contact point from step n-1 to n.
 #pragma once
 
+#include "dem/spin.hpp"
 #include "geometry/vec.hpp"
 
 namespace demefg::dem {
@@ -19,6 +20,8 @@ template <int D> struct ContactKinematics {
     double branch_length = 0.0;  ///< |contact point - particle centre| [m] (torque arm)
     double partner_branch = 0.0; ///< the same for the partner (0 for a wall) [m]
     double dt = 0.0;             ///< [s]
+    /// omega_i - omega_j (the partner's 0 for a wall) [rad/s]; set for models with spin.
+    Spin<D> relative_spin = zero_spin<D>();
 };
 
 } // namespace demefg::dem
