@@ -51,7 +51,7 @@ class StepVelocities {
 
 ChainHistory central_difference_history(const Chain& chain, const WallProgramme& programme,
                                         double dt, int cycles, WallDashpotVelocity wall_velocity,
-                                        ContactCheck check) {
+                                        ContactCheck check, ContactActivation activation) {
     const ChainOperators ops = chain_operators(chain);
     validate(programme);
     require_positive("dt", dt);
@@ -59,6 +59,10 @@ ChainHistory central_difference_history(const Chain& chain, const WallProgramme&
     require(wall_velocity == WallDashpotVelocity::forward ||
                 wall_velocity == WallDashpotVelocity::lagged,
             "wall dashpot velocity", static_cast<double>(wall_velocity), "{forward, lagged}");
+    require(activation == ContactActivation::always ||
+                activation == ContactActivation::while_overlapping,
+            "contact activation", static_cast<double>(activation), "{always, while_overlapping}");
+    const bool unilateral = activation == ContactActivation::while_overlapping;
     const StepVelocities steps(programme, dt);
     auto dashpot_wall_velocity = [&](long n) {
         return wall_velocity == WallDashpotVelocity::forward ? steps.of_step(n)
@@ -69,18 +73,35 @@ ChainHistory central_difference_history(const Chain& chain, const WallProgramme&
     const int discs = ops.discs();
     Eigen::VectorXd u = Eigen::VectorXd::Zero(discs);
     Eigen::Vector2d w = Eigen::Vector2d::Zero();
+    // The sample of a state with the contacts that act; the net force on the discs from it.
+    auto sample = [&](double t, const Eigen::VectorXd& u_n, const Eigen::VectorXd& v_n,
+                      const Eigen::Vector2d& w_n, const Eigen::Vector2d& W_n) {
+        ChainSample s = chain_sample(ops, t, u_n, v_n, w_n, W_n);
+        if (unilateral)
+            for (int j = 0; j < ops.contacts(); ++j)
+                if (!(s.overlap[j] > 0.0)) s.spring_force[j] = s.dashpot_force[j] = 0.0;
+        return s;
+    };
+    auto disc_forces = [&](const ChainSample& s, const Eigen::VectorXd& v_n) {
+        if (!unilateral)
+            return chain_disc_forces(ops, s.displacement, v_n, s.wall_displacement,
+                                     s.wall_velocity);
+        return Eigen::VectorXd(-ops.overlap_from_discs.transpose() * s.total_force() -
+                               ops.global_damping.cwiseProduct(v_n));
+    };
     // v^{-1/2} = v(0) - (dt/2) a(0), v(0) = 0, the dashpots seeing v(0) and W^0
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(discs);
     const Eigen::VectorXd a0 = inverse_mass.cwiseProduct(
-        chain_disc_forces(ops, u, Eigen::VectorXd::Zero(discs), w, dashpot_wall_velocity(0)));
+        disc_forces(sample(0.0, u, zero, w, dashpot_wall_velocity(0)), zero));
     Eigen::VectorXd v = -0.5 * dt * a0;
 
     ChainHistory samples;
     samples.reserve(std::size_t(cycles) + 1);
     for (long n = 0; n <= cycles; ++n) {
         const Eigen::Vector2d W = dashpot_wall_velocity(n);
-        samples.push_back(chain_sample(ops, double(n) * dt, u, v, w, W));
+        samples.push_back(sample(double(n) * dt, u, v, w, W));
         if (n == cycles) break;
-        v += dt * inverse_mass.cwiseProduct(chain_disc_forces(ops, u, v, w, W));
+        v += dt * inverse_mass.cwiseProduct(disc_forces(samples.back(), v));
         u += dt * v;
         w += dt * steps.of_step(n);
     }

@@ -36,6 +36,13 @@ enum class WallDashpotVelocity {
              ///< rest before t = 0)
 };
 
+/// When a contact acts. `always`: the linear chain, every contact closed from t = 0 (at zero
+/// overlap a dashpot already pushes or pulls). `while_overlapping`: a contact acts only at the
+/// steps where its overlap is > 0, as a DEM kernel detects contacts (its spring and dashpot
+/// both zero otherwise): the convention of the kernel the chain is compared with, whose
+/// touching-at-rest start has no contact at step 0.
+enum class ContactActivation { always, while_overlapping };
+
 /// Samples at t_n = n dt, n = 0..cycles: u^n, v^{n-1/2}, w^n, W^n and F^n as the scheme used
 /// them. Every phase must last a whole number of steps (std::invalid_argument otherwise); the
 /// history is checked by require_contacts_closed (ContactOpenedError).
@@ -43,6 +50,7 @@ ChainHistory
 central_difference_history(const Chain& chain, const WallProgramme& programme, double dt,
                            int cycles,
                            WallDashpotVelocity wall_velocity = WallDashpotVelocity::forward,
-                           ContactCheck check = ContactCheck::closed_and_compressive);
+                           ContactCheck check = ContactCheck::closed_and_compressive,
+                           ContactActivation activation = ContactActivation::always);
 
 } // namespace demefg::oracle::nine_disc

@@ -73,8 +73,14 @@ ChainHistory nine_disc_history(const NineDiscParameters& p, const NineDiscTest& 
     const WallProgramme walls = nine_disc_walls(p, test);
     if (scheme == TimeScheme::exact)
         return ExactChainSolution(chain, walls).history(p.time_step, p.final_cycle);
-    require(scheme == TimeScheme::central_difference, "time scheme", static_cast<double>(scheme),
-            "{exact, central_difference}");
+    require(scheme == TimeScheme::central_difference ||
+                scheme == TimeScheme::central_difference_detected,
+            "time scheme", static_cast<double>(scheme),
+            "{exact, central_difference, central_difference_detected}");
+    if (scheme == TimeScheme::central_difference_detected)
+        return central_difference_history(chain, walls, p.time_step, p.final_cycle,
+                                          WallDashpotVelocity::forward, ContactCheck::closed,
+                                          ContactActivation::while_overlapping);
     // The scheme's start v^{-1/2} = -(dt/2) a(0) gives the discs next to a wall a velocity away
     // from the centre when the wall dashpot pushes them at t = 0, so the interior dashpots pull
     // at cycle 0 (an O(dt) start artefact): only the overlaps are checked.

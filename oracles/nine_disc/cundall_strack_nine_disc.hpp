@@ -116,9 +116,12 @@ int contact_c_lattice_index(const NineDiscParameters& p);
 int contact_c_chain_index(const NineDiscParameters& p);
 
 enum class TimeScheme {
-    exact,             ///< chain_exact.hpp, sampled at every cycle
-    central_difference ///< chain_central_difference.hpp with time step Delta t (forward wall
-                       ///< velocity in the wall dashpots, as the DEM kernel's walls)
+    exact,              ///< chain_exact.hpp, sampled at every cycle
+    central_difference, ///< chain_central_difference.hpp with time step Delta t (forward wall
+                        ///< velocity in the wall dashpots, as the DEM kernel's walls)
+    central_difference_detected ///< the same with contacts acting only while overlapping
+                                ///< (ContactActivation::while_overlapping): a DEM kernel's
+                                ///< detection, so a touching-at-rest start has no force at cycle 0
 };
 
 /// The chain history at cycles 0..final_cycle (checked: every contact closed and
