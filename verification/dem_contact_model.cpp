@@ -346,3 +346,52 @@ BOOST_AUTO_TEST_CASE(
         BOOST_TEST(drift.back() <= 1e-5);
     }
 }
+
+BOOST_AUTO_TEST_CASE(
+    local_damping_shrinks_each_half_swing_by_its_closed_form,
+    *boost::unit_test::description(
+        "PFC local damping alpha_l on a sphere oscillating on its static overlap under gravity: "
+        "the unbalanced force is (1 - alpha_l) k x while it drives the motion and (1 + alpha_l) "
+        "k x while it opposes it, so each half swing's amplitude shrinks by sqrt((1 - alpha_l)/(1 "
+        "+ alpha_l)) (energy at the turning points); at dt = T/2000 the lagged sign of v moves "
+        "each ratio only near the turning points, where v and the displacement of a step are "
+        "small: "
+        "O((omega dt)^2) = 1e-5, asserted within 1e-4 (measured 2e-6); the ledger "
+        "books the loss as body damping (balance to round-off of m g r).")) {
+    const double r = 0.005, m = 1.36e-3, k = 1e5, g = 9.81, alpha = 0.2;
+    const double static_overlap = m * g / k, amplitude = 0.5 * static_overlap;
+    Scene<3> scene;
+    Material body, wall;
+    body.normal_stiffness = k;
+    scene.materials = {body, wall};
+    scene.gravity = Vec<3>(0, 0, -g);
+    scene.particles.add(Vec<3>(0, 0, r - static_overlap - amplitude), Vec<3>::Zero(), r, m);
+    scene.add_plane(Vec<3>::Zero(), Vec<3>::UnitZ(), Vec<3>::Zero(), 1);
+    SolverOptions o;
+    o.dt = 2 * M_PI * std::sqrt(m / k) / 2000;
+    o.local_damping = alpha;
+    Solver<3, ContactModel<normal::Hooke, damping::None>> solver(scene, {}, o);
+    solver.step();
+    const double e0 = solver.energy().total();
+    std::vector<double> extremes;
+    double before = 0, now = 0;
+    for (int n = 0; n < 8000 && extremes.size() < 5; ++n) {
+        solver.step();
+        const double x = r - scene.particles.position[0].z() - static_overlap; // deviation
+        if (n > 1 && (now - before) * (x - now) < 0.0) extremes.push_back(std::abs(now));
+        before = now;
+        now = x;
+    }
+    BOOST_REQUIRE(extremes.size() >= 4u);
+    const double ratio = std::sqrt((1 - alpha) / (1 + alpha));
+    for (std::size_t i = 1; i < extremes.size(); ++i) {
+        BOOST_TEST_MESSAGE("half swing " << i << ": ratio " << extremes[i] / extremes[i - 1]
+                                         << " (closed form " << ratio << ")");
+        BOOST_TEST(within(extremes[i] / extremes[i - 1], ratio, 1e-4));
+    }
+    const double oscillation_energy = 0.5 * k * amplitude * amplitude;
+    BOOST_TEST(solver.energy().body_damping > 0.5 * oscillation_energy);
+    // The ledger's terms are of the size of the potential m g r: its balance to the round-off
+    // of 8000 steps of them.
+    BOOST_TEST(std::abs(solver.energy().total() - e0) <= 1e-9 * m * g * r);
+}

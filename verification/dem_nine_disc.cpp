@@ -33,9 +33,18 @@ namespace nd = demefg::oracle::nine_disc;
 namespace {
 
 using Model = dem::ContactModel<dem::normal::Hooke, dem::damping::StiffnessProportional>;
+using Undamped = dem::ContactModel<dem::normal::Hooke, dem::damping::None>;
 
-/// The kernel's force at contact C at every cycle 0 ... final_cycle.
-std::vector<double> kernel_contact_c(const nd::NineDiscParameters& p, const nd::NineDiscTest& t) {
+struct KernelRun {
+    std::vector<double> force_c; ///< at every cycle 0 ... final_cycle
+    double ledger_drift = 0.0;   ///< |E_total(150) - E_total(0)| / boundary work
+};
+
+/// The kernel's run: contact dashpots c = 0.1 k (Model), or none with global damping alpha =
+/// 0.1 (Undamped, global = true).
+template <class M>
+KernelRun kernel_contact_c(const nd::NineDiscParameters& p, const nd::NineDiscTest& t,
+                           bool global = false) {
     const nd::SquareLattice lattice = nd::nine_disc_lattice(p);
     const double side = nd::lattice_box_side(lattice);
     dem::Scene<2> scene;
@@ -58,8 +67,10 @@ std::vector<double> kernel_contact_c(const nd::NineDiscParameters& p, const nd::
     dem::SolverOptions o;
     o.dt = p.time_step;
     o.skin_fraction = 0.0;
-    dem::Solver<2, Model> solver(scene, Model{}, o);
+    if (global) o.global_damping = p.damping_coefficient;
+    dem::Solver<2, M> solver(scene, M{}, o);
     std::vector<double> force;
+    double energy_0 = 0.0;
     for (int cycle = 0; cycle <= p.final_cycle; ++cycle) {
         if (cycle == t.loading_cycles)
             for (auto* w : walls)
@@ -70,14 +81,16 @@ std::vector<double> kernel_contact_c(const nd::NineDiscParameters& p, const nd::
             if (c.kind == dem::PartnerKind::particle && c.particle == 3 && c.partner == 4)
                 f = c.force.total;
         force.push_back(f);
+        if (cycle == 0) energy_0 = solver.energy().total();
     }
-    return force;
+    return {force, std::abs(solver.energy().total() - energy_0) / solver.energy().boundary_work};
 }
 
 void compare(const nd::NineDiscTest& t) {
     const nd::NineDiscParameters p;
     const auto reading = nd::DampingReading::contact_stiffness_proportional;
-    const auto kernel = kernel_contact_c(p, t);
+    const KernelRun run = kernel_contact_c<Model>(p, t);
+    const auto& kernel = run.force_c;
     const auto own = nd::contact_c_forces(
         p, nd::nine_disc_history(p, t, reading, nd::TimeScheme::central_difference_detected));
     const auto exact =
@@ -109,6 +122,25 @@ void compare(const nd::NineDiscTest& t) {
     BOOST_TEST(worst_own <= 1e-9 * equilibrium);
     BOOST_TEST(worst_exact <= 0.05 * equilibrium);
     BOOST_TEST(std::abs(kernel.back() - equilibrium) <= 1e-4 * equilibrium);
+    BOOST_TEST_MESSAGE("  ledger drift / boundary work " << run.ledger_drift);
+}
+
+/// Global (mass-proportional) damping alpha = 0.1 instead of the contact dashpots: the kernel
+/// against the chain with the same damping under its own scheme.
+void compare_global(const nd::NineDiscTest& t) {
+    const nd::NineDiscParameters p;
+    const KernelRun run = kernel_contact_c<Undamped>(p, t, true);
+    const auto own = nd::contact_c_forces(
+        p, nd::nine_disc_history(p, t, nd::DampingReading::global_mass_proportional,
+                                 nd::TimeScheme::central_difference_detected));
+    const double equilibrium = nd::nine_disc_equilibrium_force(p, t);
+    double worst = 0.0;
+    for (std::size_t n = 0; n < own.size(); ++n)
+        worst = std::max(worst, std::abs(run.force_c[n] - own[n]));
+    BOOST_TEST_MESSAGE(t.name << ", global damping: worst against the central-difference chain "
+                              << worst / equilibrium << "; ledger drift / boundary work "
+                              << run.ledger_drift);
+    BOOST_TEST(worst <= 1e-9 * equilibrium);
 }
 
 } // namespace
@@ -124,4 +156,14 @@ BOOST_AUTO_TEST_CASE(
         "at the network-equilibrium force k_n travel/2 to 1e-4.")) {
     compare(nd::nine_disc_test_1);
     compare(nd::nine_disc_test_2);
+}
+
+BOOST_AUTO_TEST_CASE(
+    nine_discs_with_global_damping_follow_the_chain_oracle,
+    *boost::unit_test::description(
+        "the same lattice with Cundall & Strack's global (mass-proportional) damping alpha = 0.1 "
+        "and no contact dashpots: the force at contact C equals the central-difference chain "
+        "with the same damping to 1e-9 of the equilibrium force at every cycle, both tests.")) {
+    compare_global(nd::nine_disc_test_1);
+    compare_global(nd::nine_disc_test_2);
 }

@@ -23,13 +23,14 @@ struct EnergyLedger {
     double slip = 0.0;              ///< dissipated by Coulomb sliding so far (>= 0)
     double rolling_strain = 0.0;    ///< stored in the rolling springs
     double rolling = 0.0;           ///< dissipated by rolling resistance so far (>= 0)
+    double body_damping = 0.0;      ///< dissipated by global and local damping so far (>= 0)
     double boundary_work = 0.0;     ///< work done on the particles by moving walls so far
 
     /// Everything in the scene plus everything that left it, minus the work put in by walls:
     /// constant in exact arithmetic.
     double total() const {
         return kinetic + rotational + potential + strain + tangential_strain + dashpot + slip +
-               rolling_strain + rolling - boundary_work;
+               rolling_strain + rolling + body_damping - boundary_work;
     }
 };
 

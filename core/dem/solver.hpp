@@ -62,6 +62,14 @@ struct SolverOptions {
     /// beyond), or one forced. Either lists the same pairs in the same order, so the choice
     /// changes the cost only (a unit test runs both, bit for bit).
     geometry::BroadPhaseMethod broad_phase = geometry::BroadPhaseMethod::automatic;
+    /// Body damping, per moving particle, from the lagged velocity v^{n-1/2} (none by default):
+    ///  - global (mass-proportional; Cundall & Strack 1979): F = -alpha m v, alpha [1/s] >= 0
+    ///    with alpha dt < 2 (beyond it a free particle's velocity grows: v^{n+1/2} =
+    ///    (1 - alpha dt) v^{n-1/2});
+    ///  - local (PFC): each component of the unbalanced force F + m g (torque M) reduced by
+    ///    alpha_l |F_k + m g_k| in the direction that opposes v_k (omega_k), alpha_l in [0, 1).
+    double global_damping = 0.0;
+    double local_damping = 0.0;
 };
 
 /// Effective mass of the tangential oscillation of a solid sphere (disc) on a fixed partner,
@@ -85,6 +93,14 @@ template <int D, class Model> class Solver {
                                         ": the Verlet skin fraction must be finite and >= 0");
         geometry::validate_spheres<D>(scene.particles.position, scene.particles.radius,
                                       scene.particles.fixed);
+        if (!(options.global_damping >= 0.0 && options.global_damping * options.dt < 2.0))
+            throw std::invalid_argument(
+                "global_damping = " + std::to_string(options.global_damping) +
+                " 1/s: outside [0, 2/dt) = [0, " + std::to_string(2.0 / options.dt) +
+                ") (beyond, the damped velocity grows at every step)");
+        if (!(options.local_damping >= 0.0 && options.local_damping < 1.0))
+            throw std::invalid_argument("local_damping = " + std::to_string(options.local_damping) +
+                                        ": outside [0, 1)");
         validate_materials();
         const auto& radii = scene.particles.radius;
         const double r_min = radii.empty() ? 0.0 : *std::min_element(radii.begin(), radii.end());
@@ -96,7 +112,9 @@ template <int D, class Model> class Solver {
         contacts_.reserve(16 + 4 * scene.particles.size());
         previous_.reserve(16 + 4 * scene.particles.size());
         // v^{-1/2} = v(0) - dt/2 a(0), a(0) with the dashpots seeing v(0); omega likewise.
+        body_power_.assign(scene.particles.size(), 0.0);
         compute_forces();
+        apply_body_damping();
         auto& p = scene_.particles;
         for (std::size_t i = 0; i < p.size(); ++i)
             if (!p.fixed[i]) {
@@ -109,17 +127,21 @@ template <int D, class Model> class Solver {
     /// One step: forces at x^n, kick, energy at level n, drift to x^{n+1}.
     void step() {
         compute_forces();
+        apply_body_damping();
         auto& p = scene_.particles;
         const double dt = options_.dt;
-        double kinetic = 0.0, rotational = 0.0, potential = 0.0;
+        const bool damped = body_damped();
+        double kinetic = 0.0, rotational = 0.0, potential = 0.0, body_work = 0.0;
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.fixed[i]) continue;
             const Vec<D> v_old = p.velocity[i];
             p.velocity[i] += dt * (p.force[i] / p.mass[i] + scene_.gravity);
+            double power = 0.0; // what the body damping takes at level n [W]
             if (options_.track_energy) {
                 const Vec<D> v_mid = 0.5 * (v_old + p.velocity[i]);
                 kinetic += 0.5 * p.mass[i] * v_mid.squaredNorm();
                 potential -= p.mass[i] * scene_.gravity.dot(p.position[i]);
+                if (damped) power -= body_damping_[i].dot(v_mid);
             }
             if constexpr (Model::needs_spin) {
                 const Spin<D> w_old = p.angular_velocity[i];
@@ -127,9 +149,15 @@ template <int D, class Model> class Solver {
                 if (options_.track_energy) {
                     const Spin<D> w_mid = 0.5 * (w_old + p.angular_velocity[i]);
                     rotational += 0.5 * p.inertia[i] * spin_squared_norm<D>(w_mid);
+                    if (damped) power -= spin_dot<D>(body_damping_torque_[i], w_mid);
                 }
             }
+            if (damped && options_.track_energy) {
+                if (step_ > 0) body_work += 0.5 * dt * (body_power_[i] + power);
+                body_power_[i] = power;
+            }
         }
+        ledger_.body_damping += body_work;
         if (options_.track_energy) update_ledger(kinetic, rotational, potential);
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.fixed[i]) continue;
@@ -220,6 +248,47 @@ template <int D, class Model> class Solver {
                                         " and " + std::to_string(b) + "]");
                 }
             }
+    }
+
+    bool body_damped() const {
+        return options_.global_damping > 0.0 || options_.local_damping > 0.0;
+    }
+
+    /// Add the body damping forces (and torques) from the current velocities v^{n-1/2} to
+    /// p.force (p.torque), keeping them for the ledger.
+    void apply_body_damping() {
+        if (!body_damped()) return;
+        auto& p = scene_.particles;
+        body_damping_.assign(p.size(), Vec<D>::Zero());
+        if constexpr (Model::needs_spin) body_damping_torque_.assign(p.size(), zero_spin<D>());
+        const double alpha = options_.global_damping, alpha_l = options_.local_damping;
+        auto opposing = [](double value, double velocity) {
+            return velocity > 0.0 ? -std::abs(value) : (velocity < 0.0 ? std::abs(value) : 0.0);
+        };
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.fixed[i]) continue;
+            Vec<D> f = -alpha * p.mass[i] * p.velocity[i];
+            if (alpha_l > 0.0) {
+                const Vec<D> unbalanced = p.force[i] + p.mass[i] * scene_.gravity;
+                for (int k = 0; k < D; ++k)
+                    f[k] += alpha_l * opposing(unbalanced[k], p.velocity[i][k]);
+            }
+            body_damping_[i] = f;
+            p.force[i] += f;
+            if constexpr (Model::needs_spin) {
+                if (alpha_l > 0.0) {
+                    Spin<D> m = zero_spin<D>();
+                    if constexpr (D == 2) {
+                        m = alpha_l * opposing(p.torque[i], p.angular_velocity[i]);
+                    } else {
+                        for (int k = 0; k < 3; ++k)
+                            m[k] = alpha_l * opposing(p.torque[i][k], p.angular_velocity[i][k]);
+                    }
+                    body_damping_torque_[i] = m;
+                    p.torque[i] += m;
+                }
+            }
+        }
     }
 
     /// Rebuild the pair lists when a particle or a wall moved more than skin/2 since the
@@ -589,6 +658,9 @@ template <int D, class Model> class Solver {
     std::vector<Vec<D>> reference_;   ///< positions at the last pair-list build [m]
     long builds_ = 0;
     EnergyLedger ledger_;
+    std::vector<Vec<D>> body_damping_;         ///< body damping force of the step [N]
+    std::vector<Spin<D>> body_damping_torque_; ///< its torque (local damping) [N m]
+    std::vector<double> body_power_;           ///< its power at the last level [W]
     long step_ = 0;
 };
 
