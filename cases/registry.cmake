@@ -88,3 +88,11 @@ demefg_study(asperity.restitution_mapping
   LABELS verification)
 demefg_study(asperity.overlap_convergence
   "DEM against the hard disc as G grows; dt convergence" LABELS verification)
+
+# DEM kernel studies that are not thesis experiments, or not yet cases: cases/kernel/dem/
+demefg_study(dem.oblique_impact
+  "frictional oblique impacts (hooke + linear_history, spin) against the contact ODE: dt orders"
+  LABELS verification)
+demefg_study(dem.nine_disc
+  "Cundall & Strack's nine discs between rigid walls: force at contact C per cycle against the chain oracle (Fig. 6-13)"
+  LABELS verification)
