@@ -550,29 +550,21 @@ template <int D, class Model> class Solver {
                     const double arm_j = p.radius[sj] - 0.5 * c.overlap;
                     u -= spin_cross<D>(mid_spin(sj), Vec<D>(arm_j * c.normal));
                 }
-                const double power = -c.tangential.force.dot(u);
-                const double strain_now = c.tangential.strain_energy;
-                w.slip = accumulate ? half_dt * (c.friction_ledger.power + power) -
-                                          (strain_now - c.friction_ledger.strain)
-                                    : 0.0;
+                w.slip = dissipated(-c.tangential.force.dot(u), c.tangential.strain_energy,
+                                    accumulate, c.friction_ledger.power, c.friction_ledger.strain);
                 slip += w.slip;
-                tangential_strain += strain_now;
-                c.friction_ledger.power = power;
-                c.friction_ledger.strain = strain_now;
+                tangential_strain += c.tangential.strain_energy;
             }
             if constexpr (Model::rolling_type::active) {
                 // Power the pair loses to the rolling torque: -M . (omega_i - omega_j) at level n.
                 Spin<D> relative = mid_spin(si);
                 if (c.kind == PartnerKind::particle) relative -= mid_spin(std::size_t(c.partner));
                 const double power = -spin_dot<D>(c.rolling.torque, relative);
-                const double strain_now = c.rolling.strain_energy;
-                w.rolling = accumulate ? half_dt * (c.friction_ledger.rolling_power + power) -
-                                             (strain_now - c.friction_ledger.rolling_strain)
-                                       : 0.0;
+                w.rolling =
+                    dissipated(power, c.rolling.strain_energy, accumulate,
+                               c.friction_ledger.rolling_power, c.friction_ledger.rolling_strain);
                 rolling += w.rolling;
-                rolling_strain += strain_now;
-                c.friction_ledger.rolling_power = power;
-                c.friction_ledger.rolling_strain = strain_now;
+                rolling_strain += c.rolling.strain_energy;
             }
         }
         for (std::size_t k = 0; k < ended_.size(); ++k) {
@@ -604,6 +596,19 @@ template <int D, class Model> class Solver {
         ledger_.potential = potential;
         ledger_.strain = strain;
         ledger_.tangential_strain = tangential_strain;
+    }
+
+    /// A spring-and-dissipator's dissipation over the step: the trapezoid of the power it takes
+    /// from the pair between the last level and this one, less the change of its spring's
+    /// energy [J] (0 at the first level, `accumulate` false); this level's power [W] and energy
+    /// [J] replace the last ones.
+    double dissipated(double power, double strain, bool accumulate, double& last_power,
+                      double& last_strain) const {
+        const double increment =
+            accumulate ? 0.5 * options_.dt * (last_power + power) - (strain - last_strain) : 0.0;
+        last_power = power;
+        last_strain = strain;
+        return increment;
     }
 
     /// omega^n = (omega^{n-1/2} + omega^{n+1/2})/2, valid inside update_ledger.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dem/contact_model/kinematics.hpp"
+#include "dem/contact_model/null_sub_model.hpp"
 #include "dem/contact_parameters.hpp"
 #include "dem/material.hpp"
 #include "dem/spin.hpp"
@@ -21,14 +22,7 @@ template <int D> struct RollingTorque {
 };
 
 /// No rolling resistance (the null object): no history, no torque.
-struct None {
-    static constexpr const char* name = "none";
-    static constexpr bool active = false;
-    struct Pair {};
-    template <int D> struct History {};
-    template <int D> struct Output {};
-    Pair prepare(const MaterialPair&) const { return {}; }
-};
+struct None : NullSubModel {};
 
 /// The rolling component of a relative spin: in 2D the spin itself (it is always about the
 /// out-of-plane axis, normal to n); in 3D the part normal to n.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "dem/contact_model/kinematics.hpp"
+#include "dem/contact_model/null_sub_model.hpp"
 #include "dem/contact_parameters.hpp"
 #include "dem/material.hpp"
 
@@ -24,14 +25,7 @@ template <int D> struct TangentialForce {
 };
 
 /// Frictionless (the null object): no history, no force, nothing evaluated.
-struct None {
-    static constexpr const char* name = "none";
-    static constexpr bool active = false;
-    struct Pair {};
-    template <int D> struct History {};
-    template <int D> struct Output {};
-    Pair prepare(const MaterialPair&) const { return {}; }
-};
+struct None : NullSubModel {};
 
 /// The incremental linear shear spring with a Coulomb slider (Cundall & Strack 1979; thesis
 /// eq. 2.3-2.4; LAMMPS `linear_history` without its tangential dashpot). Each step:
