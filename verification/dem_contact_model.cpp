@@ -8,6 +8,7 @@
 
 #include "verification/support/checks.hpp"
 
+#include "cases/framework/study.hpp"
 #include "dem/contact_model/dispatch.hpp"
 #include "dem/solver.hpp"
 
@@ -329,16 +330,7 @@ BOOST_AUTO_TEST_CASE(
             drift.push_back(dimension == 3 ? frictional_ledger_drift<3>(steps)
                                            : frictional_ledger_drift<2>(steps));
         }
-        double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        for (std::size_t i = 0; i < dt.size(); ++i) {
-            const double x = std::log(dt[i]), y = std::log(drift[i]);
-            sx += x;
-            sy += y;
-            sxx += x * x;
-            sxy += x * y;
-        }
-        const double n = double(dt.size());
-        const double order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        const double order = cases::observed_order(dt, drift);
         BOOST_TEST_MESSAGE(dimension << "D ledger drift " << drift.front() << " ... "
                                      << drift.back() << ", observed order " << order);
         BOOST_TEST(order >= 1.8);

@@ -122,6 +122,13 @@ WallImpact rigid_counterpart(const ObliqueContactInput& input, double ode_restit
     return wall_impact(particle, Eigen::Vector3d::UnitZ(), {restitution, input.friction});
 }
 
+/// A named input with the relative tolerance its comparison takes.
+struct Case {
+    const char* name;
+    ObliqueContactInput input;
+    double rel;
+};
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(gross_sliding_matches_the_rigid_impulse_map,
@@ -129,11 +136,6 @@ BOOST_AUTO_TEST_CASE(gross_sliding_matches_the_rigid_impulse_map,
                          "a contact that slides from touch to separation (large slip, no "
                          "dashpot) gives Delta v_t = -mu (1+e) V and Delta omega = mu (1+e) V / "
                          "(kappa R): the rigid_impact sliding result at the ODE's own e_n")) {
-    struct Case {
-        const char* name;
-        ObliqueContactInput input;
-        double rel;
-    };
     ObliqueContactInput hooke = hooke_contact(0.0, 2.0 / 7.0, ParticleShape::solid_sphere);
     hooke.friction = 0.3;
     hooke.tangential_velocity = 5.0 * impact_speed; // u0 = 5 V, u' ~ 2.9 V: slides throughout
@@ -223,11 +225,6 @@ BOOST_AUTO_TEST_CASE(friction_leaves_the_normal_motion_unchanged,
                      *boost::unit_test::description(
                          "e_n and the contact duration equal the contact_ode oracle's for the "
                          "same normal law, whatever the friction, slip and switches")) {
-    struct Case {
-        const char* name;
-        ObliqueContactInput input;
-        double rel;
-    };
     const ObliqueContactInput hooke =
         struck(hooke_contact(0.2, 0.8, ParticleShape::solid_sphere), 0.3, impact_speed);
     const ObliqueContactInput tsuji =
@@ -257,11 +254,6 @@ BOOST_AUTO_TEST_CASE(energy_balances_to_the_integration_tolerance,
                          "kinetic (translation and spin) + normal and tangential strain + "
                          "normal dashpot + slip dissipation + mindlin's stiffness-change work "
                          "equals the initial kinetic energy")) {
-    struct Case {
-        const char* name;
-        ObliqueContactInput input;
-        double rel;
-    };
     const ObliqueContactInput hooke =
         struck(hooke_contact(0.2, 0.8, ParticleShape::solid_sphere), 0.3, impact_speed);
     const ObliqueContactInput mindlin =

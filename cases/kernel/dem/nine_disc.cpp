@@ -1,5 +1,7 @@
 #include "cases/kernel/dem/nine_disc.hpp"
 
+#include "cases/framework/study.hpp"
+
 #include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 

@@ -1,5 +1,7 @@
 #include "cases/kernel/dem/oblique_impact.hpp"
 
+#include "cases/framework/study.hpp"
+
 #include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
 #include "oracles/contact/oblique_contact_ode.hpp"
@@ -23,10 +25,6 @@ template <int D> double body_mass() {
 }
 template <int D> double normal_stiffness() {
     return 1e5 * body_mass<D>() / body_mass<3>();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 template <int D> ObliqueRebound oracle_rebound(double v_t) {
