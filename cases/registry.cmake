@@ -14,6 +14,8 @@ demefg_case(restitution
   "bead dropped on a rigid base: restitution vs damping ratio (thesis §4.2.2, Fig. 4-5)")
 demefg_case(asperity
   "disc travelling on an asperity surface: DEM against the event-driven hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)")
+demefg_case(incline
+  "sphere or disc on a plane with friction: rolls or slides down an incline, rolls to rest under rolling resistance (thesis §2.2, §4.2.3)")
 demefg_case(cantilever-efg
   "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark free vibration (thesis §6.2-6.3)")
 
@@ -88,6 +90,11 @@ demefg_study(asperity.restitution_mapping
   LABELS verification)
 demefg_study(asperity.overlap_convergence
   "DEM against the hard disc as G grows; dt convergence" LABELS verification)
+
+# One body on a plane with friction and rolling resistance: cases/incline/
+demefg_study(incline.regimes
+  "rolling or sliding down an incline across tan(theta) = mu (1 + kappa)/kappa, and rolling to rest, against the rigid body"
+  LABELS verification)
 
 # DEM kernel studies that are not thesis experiments, or not yet cases: cases/kernel/dem/
 demefg_study(dem.oblique_impact
