@@ -16,6 +16,8 @@ demefg_case(asperity
   "disc travelling on an asperity surface: DEM against the event-driven hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)")
 demefg_case(incline
   "sphere or disc on a plane with friction: rolls or slides down an incline, rolls to rest under rolling resistance (thesis §2.2, §4.2.3)")
+demefg_case(nine-disc
+  "Cundall & Strack's nine discs between rigid walls moving inward: force at contact C per cycle (thesis §6.4.2, Fig. 6-13)")
 demefg_case(cantilever-efg
   "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark free vibration (thesis §6.2-6.3)")
 
@@ -96,10 +98,15 @@ demefg_study(incline.regimes
   "rolling or sliding down an incline across tan(theta) = mu (1 + kappa)/kappa, and rolling to rest, against the rigid body"
   LABELS verification)
 
+# Nine discs between rigid walls (thesis §6.4.2, Fig. 6-13): cases/nine_disc/
+demefg_study(nine_disc.rigid_walls
+  "Cundall & Strack's nine discs between rigid walls: force at contact C per cycle against the chain oracle (Fig. 6-13)"
+  LABELS verification)
+demefg_study(nine_disc.perturbed
+  "nine discs with radii +-5 % and friction: the end state against the contact spring network's equilibrium"
+  LABELS verification)
+
 # DEM kernel studies that are not thesis experiments, or not yet cases: cases/kernel/dem/
 demefg_study(dem.oblique_impact
   "frictional oblique impacts (hooke + linear_history, spin) against the contact ODE: dt orders"
-  LABELS verification)
-demefg_study(dem.nine_disc
-  "Cundall & Strack's nine discs between rigid walls: force at contact C per cycle against the chain oracle (Fig. 6-13)"
   LABELS verification)

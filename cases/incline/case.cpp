@@ -67,6 +67,7 @@
 #include "dem/stability.hpp"
 #include "dem/vtk_writer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -167,6 +168,11 @@ InclineSetup incline_setup(const Parameters& p) {
                  "the static overlap " + format_number(s.static_overlap) +
                      " m is beyond 1 % of the radius: the rigid-body oracle does not apply");
     s.shear_stiffness = p.optional_number("shear_stiffness").value_or(s.static_normal_stiffness);
+    require_on_scale(p, "the normal tangent stiffness at rest", s.static_normal_stiffness, "N/m",
+                     {stiffness, "radius", "density", "gravity"});
+    require_on_scale(p, "the shear stiffness k_t", s.shear_stiffness, "N/m",
+                     p.given("shear_stiffness") ? std::vector<std::string>{"shear_stiffness"}
+                                                : std::vector<std::string>{stiffness});
     s.damping_ratio = p.number("damping_ratio");
     s.duration = p.number("duration");
 
@@ -188,6 +194,12 @@ InclineSetup incline_setup(const Parameters& p) {
         p.reject("dt_fraction", "(0, " + format_number(s.stable_dt / scale) + ")",
                  "dt = " + format_number(s.dt) + " s is above the stable limit " +
                      format_number(s.stable_dt) + " s");
+    // A body rolling so fast that it moves more than 1 % of its radius in a step is not
+    // resolved (the contact point sweeps the surface between evaluations).
+    if (s.motion == InclineMotionKind::roll_to_rest && !(s.initial_speed * s.dt <= 0.01 * s.radius))
+        p.reject("initial_speed", "(0, " + format_number(0.01 * s.radius / s.dt) + "] m/s",
+                 "the body would move more than 1 % of its radius per step (dt = " +
+                     format_number(s.dt) + " s)");
     const double steps = std::ceil(s.duration / s.dt);
     if (!(steps <= p.number("max_steps")))
         throw UsageError("parameters duration = " + p.text("duration") +
@@ -340,11 +352,12 @@ InclineMeasurement run(const InclineSetup& s, const Model& model, Table* history
         m.outcome = m.stop_time ? "rolls to rest" : (sliding ? "slides" : "still rolling");
     else
         m.outcome = sliding ? "slides" : "rolls";
-    // The ledger against the energy scale of the run: the initial kinetic energy or the
-    // potential energy released.
+    // The ledger against the energy scale of the run: the initial kinetic energy, the
+    // potential energy released, or (a body that barely moves) m g r.
     const double released = s.mass * s.gravity * std::sin(s.incline_angle) * m.distance;
-    const double scale = std::max(
-        0.5 * (1.0 + s.inertia_factor) * s.mass * s.initial_speed * s.initial_speed, released);
+    const double scale =
+        std::max({0.5 * (1.0 + s.inertia_factor) * s.mass * s.initial_speed * s.initial_speed,
+                  released, s.mass * s.gravity * r});
     m.energy_balance_error = std::abs(solver.energy().total() - energy_0) / scale;
     m.steps = solver.step_count();
     m.wall_seconds = seconds_since(t0);

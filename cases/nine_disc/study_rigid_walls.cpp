@@ -4,7 +4,7 @@
 // network equilibrium. With frictionless walls and a square lattice the rows and columns are
 // independent chains (oracles/nine_disc), so the oracle is exact for this layout.
 #include "cases/framework/study.hpp"
-#include "cases/kernel/dem/nine_disc.hpp"
+#include "cases/nine_disc/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,22 @@ namespace demefg::cases {
 
 namespace nd = oracle::nine_disc;
 
-Study dem_nine_disc(const StudyOptions&) {
+namespace {
+
+NineDiscSetup square_setup(const nd::NineDiscParameters& p, const nd::NineDiscTest& test,
+                           NineDiscDamping damping, double friction) {
+    NineDiscSetup s;
+    s.block = p;
+    s.test = test;
+    s.damping = damping;
+    s.friction = friction;
+    s.layout = square_nine_disc_layout(p.radius);
+    return s;
+}
+
+} // namespace
+
+Study nine_disc_rigid_walls(const StudyOptions&) {
     Study s;
     s.title = "Nine discs between rigid walls (Cundall & Strack 1979; thesis Fig. 6-13)";
     s.question = "Does the kernel reproduce the force at contact C of the nine-disc test at "
@@ -55,7 +70,7 @@ Study dem_nine_disc(const StudyOptions&) {
             const bool contact = damping == NineDiscDamping::contact_stiffness_proportional;
             const auto reading = contact ? nd::DampingReading::contact_stiffness_proportional
                                          : nd::DampingReading::global_mass_proportional;
-            const NineDiscRun k = nine_disc_kernel(p, test, damping);
+            const NineDiscMeasurement k = run_nine_disc_dem(square_setup(p, test, damping, 0.0));
             const auto own = nd::contact_c_forces(
                 p, nd::nine_disc_history(p, test, reading,
                                          nd::TimeScheme::central_difference_detected));
@@ -72,8 +87,8 @@ Study dem_nine_disc(const StudyOptions&) {
             }
             summary.add_row({std::string(test.name),
                              std::string(contact ? "c = 0.1 k" : "alpha = 0.1"), k.force_c[40],
-                             k.force_c[120], k.force_c[150], f_eq, vs_own, vs_exact, k.ledger_drift,
-                             k.wall_seconds});
+                             k.force_c[120], k.force_c[150], f_eq, vs_own, vs_exact,
+                             *k.ledger_drift, k.wall_seconds});
             std::ostringstream d;
             d << vs_own << " of F_eq";
             s.check(series + ": the force at C equals the chain under the kernel's scheme to 1e-9 "
@@ -91,6 +106,21 @@ Study dem_nine_disc(const StudyOptions&) {
                                 std::to_string(n),
                             std::abs(k.force_c[n] - exact[n]) <= 1e-3 * f_eq, c.str());
                 }
+                // Friction on (mu = 0.5, shear springs k_s at the disc contacts): on the square
+                // lattice between frictionless walls no contact shears, so the force at C is
+                // the frictionless one but for round-off (1e-9 of F_eq as above).
+                const NineDiscMeasurement f =
+                    run_nine_disc_dem(square_setup(p, test, damping, 0.5));
+                double vs_frictionless = 0;
+                for (std::size_t n = 0; n < k.force_c.size(); ++n)
+                    vs_frictionless =
+                        std::max(vs_frictionless, std::abs(f.force_c[n] - k.force_c[n]) / f_eq);
+                std::ostringstream w;
+                w << vs_frictionless << " of F_eq; max |F_t|/F_n " << f.max_tangential_ratio
+                  << ", contact-cycles sliding " << f.sliding_contact_cycles;
+                s.check(series + ": with friction 0.5 the force at C is the frictionless one "
+                                 "(no contact shears)",
+                        vs_frictionless <= 1e-9 && f.sliding_contact_cycles == 0, w.str());
                 std::ostringstream q;
                 q << "F_C(150) " << k.force_c[150] << ", F_eq " << f_eq;
                 s.check(series + ": F_C(150) within 1e-4 of the equilibrium force k_n travel/2",

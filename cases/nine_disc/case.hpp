@@ -1,0 +1,100 @@
+// Case `nine-disc`: Cundall & Strack's nine discs between four rigid walls moving inward
+// (thesis §6.4.2). See cases/nine_disc/case.cpp for the case card.
+#pragma once
+
+#include "cases/framework/case_registry.hpp"
+#include "cases/framework/parameters.hpp"
+#include "oracles/nine_disc/cundall_strack_nine_disc.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace demefg::cases {
+
+Parameters nine_disc_parameters();
+
+/// The damping of a run: the stiffness-proportional contact dashpot c = beta k (Cundall &
+/// Strack's contact damping), Cundall & Strack's global (mass-proportional) damping alpha m,
+/// or none; the value is the parameter block's damping_coefficient.
+enum class NineDiscDamping { contact_stiffness_proportional, global_mass_proportional, none };
+
+/// Disc centres and radii (discs 1..9 row by row from the top left) and the four walls in the
+/// network's order (left, right, top, bottom): a plane at x = left, x = right, y = top,
+/// y = bottom, or, where `*_comb` has vertices, a polyline (layout.cpp). The discs touching
+/// each wall at the start: those of column 0, column 2, row 0 and row 2.
+struct NineDiscLayout {
+    std::vector<Eigen::Vector2d> centre;
+    std::vector<double> radius;
+    double left = 0, right = 0, top = 0, bottom = 0;
+    std::vector<Eigen::Vector2d> right_comb, bottom_comb;
+};
+
+struct NineDiscSetup {
+    oracle::nine_disc::NineDiscParameters block; ///< radius, density, k_n, k_s, dt, damping, cycles
+    oracle::nine_disc::NineDiscTest test{"Test 1", 0.12, 40};
+    NineDiscDamping damping = NineDiscDamping::contact_stiffness_proportional;
+    bool perturbed = false;
+    double radius_perturbation = 0; ///< radii r (1 + p u), u uniform in [-1, 1]
+    unsigned long long seed = 1;
+    double friction = 0;   ///< between discs (the walls are frictionless)
+    NineDiscLayout layout; ///< built from the above
+};
+
+NineDiscSetup nine_disc_setup(const Parameters& params);
+
+/// The square lattice: discs of radius r touching in a 2 n r box (oracles/nine_disc).
+NineDiscLayout square_nine_disc_layout(double radius);
+
+/// The perturbed layout: radii r (1 + p u_i) from a seeded generator (splitmix64, portable),
+/// placed so that every disc touches its left and upper neighbours: the first row against the
+/// top wall (a plane), the first column against the left wall (a plane), each other disc on
+/// its two neighbours. The right and bottom walls are combs: polylines with one flat tooth
+/// (+-0.6 r_i about the disc's centre) touching each disc of the last column (row), the
+/// teeth joined behind the discs, clear of them by more than 0.16 r; they translate inward
+/// as a plane would. Every contact of the square lattice exists and the layout is
+/// force-free.
+NineDiscLayout perturbed_nine_disc_layout(double radius, double perturbation,
+                                          unsigned long long seed);
+
+/// One contact at the end of a run: disc a (0-based) with disc or wall b; n from a towards b;
+/// the normal force (compressive > 0) and the tangential force on a along t = (-n_y, n_x).
+struct NineDiscContactForce {
+    int disc = 0;
+    bool wall = false;
+    int partner = 0; ///< disc (0-based) or wall (0 left, 1 right, 2 top, 3 bottom)
+    Eigen::Vector2d normal = Eigen::Vector2d::Zero();
+    double normal_force = 0, tangential_force = 0;
+};
+
+struct NineDiscMeasurement {
+    std::vector<double> force_c; ///< normal force at contact C (discs 4-5) at cycles 0..final
+    std::vector<NineDiscContactForce> contacts; ///< at the final cycle (perturbed: all)
+    double max_tangential_ratio = 0;            ///< max |F_t|/F_n at the final cycle
+    long sliding_contact_cycles = 0;            ///< kernel: contact-cycles at the Coulomb cap
+    int last_sliding_cycle = -1;                ///< kernel: the last cycle any slid (-1: none)
+    std::optional<double> ledger_drift;         ///< kernel: |dE| / boundary work
+    int zero_energy_modes = 0;                  ///< network oracle
+    double wall_seconds = 0;
+};
+
+/// The kernel run (throws dem::InstabilityError on a blow-up).
+NineDiscMeasurement run_nine_disc_dem(const NineDiscSetup& setup);
+
+/// The oracles: the exact chain (square layout; every cycle) or the static equilibrium of the
+/// contact spring network of the layout after the walls' travel (any layout; final state).
+NineDiscMeasurement run_nine_disc_oracle(const NineDiscSetup& setup);
+
+/// The kernel's final contacts matched to the oracle's (same disc, partner): the largest
+/// difference of the normal and of the tangential force, relative to the largest normal
+/// force of the oracle; throws std::runtime_error naming a contact the other lacks.
+struct ContactForceComparison {
+    double normal = 0, tangential = 0;
+    int matched = 0;
+};
+ContactForceComparison compare_contact_forces(const std::vector<NineDiscContactForce>& kernel,
+                                              const std::vector<NineDiscContactForce>& oracle);
+
+} // namespace demefg::cases
