@@ -32,6 +32,14 @@ ContactKinematics<D> sheared(const Vec<D>& n, const Vec<D>& v_t, double dt, doub
     return k;
 }
 
+/// The normal part a tangential sub-model reads: F_n [N] and the normal dashpot's eta_n [N s/m].
+NormalForce pressed(double normal_force, double normal_dashpot = 0.0) {
+    NormalForce f;
+    f.total = normal_force;
+    f.damping_coefficient = normal_dashpot;
+    return f;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(
@@ -54,8 +62,9 @@ BOOST_AUTO_TEST_CASE(
     // First quarter 0 -> A, then full cycles A -> -A -> A.
     auto drive = [&](int steps, double direction) {
         for (int s = 0; s < steps; ++s) {
-            const auto out = T::evaluate(
-                pair, sheared<3>(n, Vec<3>(direction * speed * t), dt, 1e-5), normal_force, h);
+            const auto out =
+                T::evaluate(pair, sheared<3>(n, Vec<3>(direction * speed * t), dt, 1e-5),
+                            pressed(normal_force), h);
             worst_excess = std::max(worst_excess, out.force.norm() - cap);
             if (out.sliding) BOOST_TEST(within(out.force.norm(), cap, 1e-14));
             BOOST_TEST(std::abs(out.force.dot(n)) == 0.0);
@@ -88,15 +97,16 @@ BOOST_AUTO_TEST_CASE(
         T::History<2> h;
         h.spring = Vec<2>(2e-6, 0.0);
         Vec<2> n(0.0, 1.0);
-        const auto first =
-            T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        const auto first = T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5),
+                                       pressed(big_normal_force), h);
         const double angle = 1e-3;
         Eigen::Matrix2d r;
         r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
         tangential::TangentialForce<2> out = first;
         for (int s = 0; s < 1000; ++s) {
             n = r * n;
-            out = T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+            out = T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, 1e-5),
+                              pressed(big_normal_force), h);
         }
         Eigen::Matrix2d whole;
         whole << std::cos(1.0), -std::sin(1.0), std::sin(1.0), std::cos(1.0);
@@ -107,18 +117,323 @@ BOOST_AUTO_TEST_CASE(
         T::History<3> h;
         h.spring = Vec<3>(2e-6, 0.0, 0.0);
         Vec<3> n = Vec<3>::UnitZ();
-        const auto first =
-            T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+        const auto first = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5),
+                                       pressed(big_normal_force), h);
         const Eigen::Matrix3d r = Eigen::AngleAxisd(1e-3, Vec<3>::UnitY()).toRotationMatrix();
         tangential::TangentialForce<3> out = first;
         for (int s = 0; s < 1000; ++s) {
             n = r * n;
-            out = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5), big_normal_force, h);
+            out = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, 1e-5),
+                              pressed(big_normal_force), h);
         }
         const Eigen::Matrix3d whole = Eigen::AngleAxisd(1.0, Vec<3>::UnitY()).toRotationMatrix();
         BOOST_TEST(within(out.force.norm(), first.force.norm(), 1e-13));
         BOOST_TEST((out.force - whole * first.force).norm() <= 1e-12 * first.force.norm());
     }
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_tangential_dashpot_adds_minus_xgammat_eta_n_v_t,
+    *boost::unit_test::description(
+        "below the cap, linear_history with xgammat gives F = -k_t (u + v_t dt) - xgammat eta_n "
+        "v_t and mindlin/force F = S - k_M delta^{1/2} v_t dt - xgammat eta_n v_t (v_t the "
+        "tangential part of the relative velocity), to round-off (1e-14), and reports eta_t = "
+        "xgammat eta_n for the stability check; xgammat = 0 gives the dashpot-free force.")) {
+    const double eta_n = 3.0, ratio = 0.7, dt = 1e-6, overlap = 4e-5;
+    const Vec<3> n = Vec<3>::UnitZ();
+    const Vec<3> velocity(0.2, -0.1, 0.05); // its normal part 0.05 is not tangential
+    const Vec<3> v_t(0.2, -0.1, 0.0);
+    const NormalForce normal = pressed(1e3, eta_n); // the cap far away
+    {
+        using T = tangential::LinearHistory;
+        T::History<3> h;
+        const Vec<3> u0(1e-6, 2e-6, 0.0);
+        h.spring = u0;
+        const T::Pair pair{2e5, 0.5, ratio};
+        const auto out = T::evaluate(pair, sheared<3>(n, velocity, dt, overlap), normal, h);
+        const Vec<3> expected = -pair.stiffness * (u0 + dt * v_t) - ratio * eta_n * v_t;
+        BOOST_TEST((out.force - expected).norm() <= 1e-14 * expected.norm());
+        BOOST_TEST(within(out.damping_coefficient, ratio * eta_n, 1e-15));
+        BOOST_TEST(!out.sliding);
+        BOOST_TEST((h.spring - (u0 + dt * v_t)).norm() <= 1e-15 * u0.norm());
+        T::History<3> free;
+        free.spring = u0;
+        const T::Pair no_dashpot{2e5, 0.5, 0.0};
+        const auto plain =
+            T::evaluate(no_dashpot, sheared<3>(n, velocity, dt, overlap), normal, free);
+        BOOST_TEST((plain.force + no_dashpot.stiffness * (u0 + dt * v_t)).norm() <=
+                   1e-14 * plain.force.norm());
+        BOOST_TEST(plain.damping_coefficient == 0.0);
+    }
+    {
+        using T = tangential::MindlinForce;
+        T::History<3> h;
+        const Vec<3> s0(-0.02, 0.01, 0.0);
+        h.spring_force = s0;
+        const T::Pair pair{3e7, 0.5, ratio};
+        const auto out = T::evaluate(pair, sheared<3>(n, velocity, dt, overlap), normal, h);
+        const double k_t = pair.stiffness_coefficient * std::sqrt(overlap);
+        const Vec<3> expected = s0 - k_t * dt * v_t - ratio * eta_n * v_t;
+        BOOST_TEST((out.force - expected).norm() <= 1e-14 * expected.norm());
+        BOOST_TEST(within(out.stiffness, k_t, 1e-15));
+        BOOST_TEST(within(out.strain_energy, 0.5 * h.spring_force.squaredNorm() / k_t, 1e-15));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    on_the_cap_the_spring_keeps_what_the_dashpot_does_not_carry,
+    *boost::unit_test::description(
+        "LAMMPS's cap with the tangential dashpot: a trial -k_t u - eta_t v_t beyond mu N is "
+        "scaled onto the cap along itself (|F| = mu N to 1e-15) and the spring reset so that "
+        "-k_t u - eta_t v_t is the capped force again (1e-14); on a zero cap (N = 0) the force "
+        "vanishes and the spring holds u = -eta_t v_t / k_t; the same for mindlin/force with "
+        "the force as history.")) {
+    const double eta_n = 2.0, ratio = 0.5, eta = ratio * eta_n, dt = 1e-6, overlap = 4e-5;
+    const Vec<2> n = Vec<2>::UnitY();
+    const Vec<2> v_t(0.3, 0.0);
+    {
+        using T = tangential::LinearHistory;
+        const T::Pair pair{1e5, 0.4, ratio};
+        const double normal_force = 1.0, cap = pair.friction * normal_force;
+        T::History<2> h;
+        h.spring = Vec<2>(3e-6, 0.0); // stretched along the motion: -k u = -0.3 N
+        const Vec<2> trial = -pair.stiffness * (h.spring + dt * v_t) - eta * v_t;
+        BOOST_REQUIRE(trial.norm() > cap);
+        const auto out =
+            T::evaluate(pair, sheared<2>(n, v_t, dt, overlap), pressed(normal_force, eta_n), h);
+        BOOST_TEST(out.sliding);
+        BOOST_TEST(within(out.force.norm(), cap, 1e-15));
+        BOOST_TEST((out.force - trial * (cap / trial.norm())).norm() <= 1e-15 * cap);
+        BOOST_TEST((-pair.stiffness * h.spring - eta * v_t - out.force).norm() <= 1e-14 * cap);
+        BOOST_TEST(within(out.strain_energy, 0.5 * pair.stiffness * h.spring.squaredNorm(), 1e-14));
+        BOOST_TEST(out.slip_work > 0.0);
+        T::History<2> unloaded;
+        const auto zero =
+            T::evaluate(pair, sheared<2>(n, v_t, dt, overlap), pressed(0.0, eta_n), unloaded);
+        BOOST_TEST(zero.force.norm() == 0.0);
+        BOOST_TEST((unloaded.spring + eta * v_t / pair.stiffness).norm() <=
+                   1e-15 * eta * v_t.norm() / pair.stiffness);
+    }
+    {
+        using T = tangential::MindlinForce;
+        const T::Pair pair{3e7, 0.4, ratio};
+        const double normal_force = 1.0, cap = pair.friction * normal_force;
+        T::History<2> h;
+        h.spring_force = Vec<2>(-0.35, 0.0);
+        const double k_t = pair.stiffness_coefficient * std::sqrt(overlap);
+        const Vec<2> trial = h.spring_force - k_t * dt * v_t - eta * v_t;
+        BOOST_REQUIRE(trial.norm() > cap);
+        const auto out =
+            T::evaluate(pair, sheared<2>(n, v_t, dt, overlap), pressed(normal_force, eta_n), h);
+        BOOST_TEST(out.sliding);
+        BOOST_TEST(within(out.force.norm(), cap, 1e-15));
+        BOOST_TEST((h.spring_force - eta * v_t - out.force).norm() <= 1e-14 * cap);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    mindlin_force_at_fixed_overlap_dissipates_the_jenkins_loop,
+    *boost::unit_test::description(
+        "mindlin/force at fixed overlap (k_t = k_M delta^{1/2} constant) under a triangular "
+        "tangential displacement of amplitude A = 3 mu N / k_t: |F| <= mu N, = mu N while "
+        "sliding, and each steady cycle dissipates 4 mu N (A - mu N / k_t) to round-off (1e-12) "
+        "for increments that do not divide the yield displacement; the peak force after the "
+        "reversal falls at k_t per unit displacement.")) {
+    using T = tangential::MindlinForce;
+    const T::Pair pair{3e7, 0.4};
+    const double overlap = 2.5e-5, k_t = pair.stiffness_coefficient * std::sqrt(overlap);
+    const double normal_force = 3.0, cap = pair.friction * normal_force;
+    const double yield = cap / k_t, amplitude = 3.0 * yield;
+    const int per_quarter = 41;
+    const double dt = 1e-6, du = amplitude / per_quarter, speed = du / dt;
+    T::History<3> h;
+    const Vec<3> n = Vec<3>::UnitZ(), t = Vec<3>::UnitX();
+    double slip = 0.0, worst_excess = 0.0;
+    std::vector<double> per_cycle;
+    tangential::TangentialForce<3> out;
+    auto drive = [&](int steps, double direction) {
+        for (int s = 0; s < steps; ++s) {
+            out = T::evaluate(pair, sheared<3>(n, Vec<3>(direction * speed * t), dt, overlap),
+                              pressed(normal_force), h);
+            worst_excess = std::max(worst_excess, out.force.norm() - cap);
+            if (out.sliding) BOOST_TEST(within(out.force.norm(), cap, 1e-14));
+            slip += out.slip_work;
+        }
+    };
+    drive(per_quarter, +1.0);
+    BOOST_TEST(within(out.force.x(), -cap, 1e-14)); // at +A the force holds the cap against it
+    drive(1, -1.0);                                 // the first step back is elastic
+    BOOST_TEST(within(out.force.x(), -cap + k_t * du, 1e-12));
+    drive(2 * per_quarter - 1, -1.0);
+    drive(2 * per_quarter, +1.0);
+    for (int cycle = 0; cycle < 3; ++cycle) {
+        const double before = slip;
+        drive(2 * per_quarter, -1.0);
+        drive(2 * per_quarter, +1.0);
+        per_cycle.push_back(slip - before);
+    }
+    BOOST_TEST(worst_excess <= 1e-15 * cap);
+    const double loop = 4.0 * cap * (amplitude - yield);
+    for (double w : per_cycle)
+        BOOST_TEST(within(w, loop, 1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(
+    mindlin_force_keeps_its_force_when_the_overlap_changes,
+    *boost::unit_test::description(
+        "the incremental force law, no cap: sheared by v dt per step while sqrt(delta) rises "
+        "linearly over n steps, S = -k_M v dt sqrt(delta_0) (n + (n + 1)/2) (the sum of the "
+        "steps' k_t, to 1e-13); unloaded to a smaller overlap without shear, S is kept (no "
+        "rescale: mindlin/force, not mindlin_rescale/force) and its energy S^2/(2 k_t) grows; "
+        "sheared back, S falls at the new k_t and vanishes after S / k_t(delta), not after "
+        "S / k_t(delta_max)")) {
+    using T = tangential::MindlinForce;
+    const T::Pair pair{3e7, 0.5};
+    const Vec<3> n = Vec<3>::UnitZ(), t = Vec<3>::UnitX();
+    const double root0 = std::sqrt(1e-5), dt = 1e-6, v = 0.01;
+    const int steps = 50;
+    T::History<3> h;
+    tangential::TangentialForce<3> out;
+    for (int i = 1; i <= steps; ++i) {
+        const double root = root0 * (1.0 + double(i) / steps);
+        out = T::evaluate(pair, sheared<3>(n, Vec<3>(v * t), dt, root * root), pressed(1e3), h);
+    }
+    const double loaded =
+        -pair.stiffness_coefficient * v * dt * root0 * (steps + 0.5 * (steps + 1));
+    BOOST_TEST(within(out.force.x(), loaded, 1e-13));
+    const double stored = out.force.x(), energy_loaded = out.strain_energy;
+    const double small_overlap = 1e-5; // unload from (2 root0)^2 = 4e-5
+    out = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), dt, small_overlap), pressed(1e3), h);
+    BOOST_TEST(out.force.x() == stored);
+    BOOST_TEST(within(out.strain_energy, 2.0 * energy_loaded, 1e-13)); // k_t halved
+    const double k_small = pair.stiffness_coefficient * std::sqrt(small_overlap);
+    const double back = -stored / k_small; // the displacement that unloads S at k_t(delta)
+    const int back_steps = 40;
+    for (int i = 0; i < back_steps; ++i)
+        out = T::evaluate(pair,
+                          sheared<3>(n, Vec<3>(-back / (back_steps * dt) * t), dt, small_overlap),
+                          pressed(1e3), h);
+    BOOST_TEST(std::abs(out.force.x()) <= 1e-13 * std::abs(stored));
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_rigidly_rotating_mindlin_pair_keeps_its_force_rotated,
+    *boost::unit_test::description(
+        "mindlin/force, stuck, the normal turning with the pair (no relative motion at the "
+        "contact point) over 1000 steps of 1 mrad: |F_t| kept to 1e-13 and F_t = R(1 rad) "
+        "F_t(0) to 1e-12, in 3D (a turn in the plane of n and F_t) and 2D")) {
+    using T = tangential::MindlinForce;
+    const T::Pair pair{3e7, 0.5};
+    const double overlap = 2e-5;
+    {
+        T::History<3> h;
+        h.spring_force = Vec<3>(0.2, 0.0, 0.0);
+        Vec<3> n = Vec<3>::UnitZ();
+        const auto first =
+            T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, overlap), pressed(1e3), h);
+        const Eigen::Matrix3d r = Eigen::AngleAxisd(1e-3, Vec<3>::UnitY()).toRotationMatrix();
+        tangential::TangentialForce<3> out = first;
+        for (int s = 0; s < 1000; ++s) {
+            n = r * n;
+            out = T::evaluate(pair, sheared<3>(n, Vec<3>::Zero(), 1e-6, overlap), pressed(1e3), h);
+        }
+        const Eigen::Matrix3d whole = Eigen::AngleAxisd(1.0, Vec<3>::UnitY()).toRotationMatrix();
+        BOOST_TEST(within(out.force.norm(), first.force.norm(), 1e-13));
+        BOOST_TEST((out.force - whole * first.force).norm() <= 1e-12 * first.force.norm());
+    }
+    {
+        T::History<2> h;
+        h.spring_force = Vec<2>(0.2, 0.0);
+        Vec<2> n(0.0, 1.0);
+        const auto first =
+            T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, overlap), pressed(1e3), h);
+        Eigen::Matrix2d r, whole;
+        r << std::cos(1e-3), -std::sin(1e-3), std::sin(1e-3), std::cos(1e-3);
+        whole << std::cos(1.0), -std::sin(1.0), std::sin(1.0), std::cos(1.0);
+        tangential::TangentialForce<2> out = first;
+        for (int s = 0; s < 1000; ++s) {
+            n = r * n;
+            out = T::evaluate(pair, sheared<2>(n, Vec<2>::Zero(), 1e-6, overlap), pressed(1e3), h);
+        }
+        BOOST_TEST(within(out.force.norm(), first.force.norm(), 1e-13));
+        BOOST_TEST((out.force - whole * first.force).norm() <= 1e-12 * first.force.norm());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    mindlin_stiffness_is_pfc_hertz_mindlin_shear_stiffness,
+    *boost::unit_test::description(
+        "mindlin/force's k_t = k_M delta^{1/2} for two bodies of the same G, nu equals PFC's "
+        "Hertz-Mindlin k_s = 2 (3 G^2 (1 - nu) R~)^{1/3} / (2 - nu) F_n^{1/3} at the Hertz "
+        "F_n(delta), and Mindlin's 8 G* sqrt(R* delta) with 1/G* = (2 - nu)/G + (2 - nu)/G, R* = "
+        "R1 R2/(R1 + R2) (1e-14); against a rigid wall it is the body's own PFC value, "
+        "1/sqrt(8) of Mindlin's rigid-wall 8 G/(2 - nu) sqrt(R delta); k_t/(dF_n/d delta) = "
+        "2 (1 - nu)/(2 - nu); xgammat is the mean and a negative one is refused naming it.")) {
+    Material glass, wall;
+    glass.shear_modulus = 2.5e10;
+    glass.poisson_ratio = 0.25;
+    glass.friction = wall.friction = 0.3;
+    glass.tangential_damping = 0.4;
+    wall.tangential_damping = 0.6;
+    const double r1 = 2e-3, r2 = 5e-3, overlap = 3e-6, g = 2.5e10, nu = 0.25;
+    const tangential::MindlinForce mindlin{};
+    const normal::Hertz hertz{};
+    const MaterialPair two{glass, glass, r1, r2, 1.0, 1.0};
+    const auto p = mindlin.prepare(two);
+    const double k_t = tangential::MindlinForce::stiffness(p, overlap);
+    const double r_pfc = 2.0 * r1 * r2 / (r1 + r2);
+    const double f_n = normal::Hertz::force(hertz.prepare(two), overlap);
+    const double k_s =
+        2.0 * std::cbrt(3.0 * g * g * (1.0 - nu) * r_pfc) / (2.0 - nu) * std::cbrt(f_n);
+    BOOST_TEST(within(k_t, k_s, 1e-14));
+    const double g_star = 1.0 / ((2.0 - nu) / g + (2.0 - nu) / g);
+    const double r_star = r1 * r2 / (r1 + r2);
+    BOOST_TEST(within(k_t, 8.0 * g_star * std::sqrt(r_star * overlap), 1e-14));
+    BOOST_TEST(within(k_t / normal::Hertz::tangent_stiffness(hertz.prepare(two), overlap),
+                      2.0 * (1.0 - nu) / (2.0 - nu), 1e-14));
+    BOOST_TEST(within(p.dashpot_ratio, 0.4, 1e-15));
+    const MaterialPair on_wall{glass, wall, r1, rigid, 1.0, rigid};
+    const auto w = mindlin.prepare(on_wall);
+    const double k_wall = tangential::MindlinForce::stiffness(w, overlap);
+    BOOST_TEST(
+        within(k_wall, 8.0 * g / (2.0 - nu) * std::sqrt(r1 * overlap) / std::sqrt(8.0), 1e-14));
+    BOOST_TEST(within(w.dashpot_ratio, 0.5, 1e-15));
+    Material negative = glass;
+    negative.tangential_damping = -0.1;
+    try {
+        mindlin.prepare(MaterialPair{negative, negative, r1, r2, 1.0, 1.0});
+        BOOST_FAIL("a negative tangential_damping was accepted");
+    } catch (const MaterialError& e) {
+        BOOST_TEST(std::string(e.what()).find("mindlin/force: tangential_damping = -0.1") !=
+                   std::string::npos);
+    }
+    BOOST_CHECK_THROW(
+        tangential::LinearHistory{}.prepare(MaterialPair{negative, negative, r1, r2, 1.0, 1.0}),
+        MaterialError);
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_frictional_allow_list_holds_mindlin_with_hertz_only,
+    *boost::unit_test::description(
+        "FrictionalModels dispatches hertz/<damping>/mindlin/force and hooke or "
+        "hertz/<damping>/linear_history, and refuses hooke with mindlin/force, naming it.")) {
+    ContactModelSpec spec;
+    spec.normal = "hertz";
+    spec.damping = "mass_velocity";
+    spec.tangential = "mindlin/force";
+    BOOST_TEST(with_contact_model<FrictionalModels>(spec, [](const auto& m) { return m.name(); }) ==
+               "hertz/mass_velocity/mindlin/force/none");
+    spec.normal = "hooke";
+    spec.tangential = "linear_history";
+    BOOST_TEST(with_contact_model<FrictionalModels>(
+        spec, [](const auto& m) { return std::decay_t<decltype(m)>::frictional; }));
+    spec.tangential = "mindlin/force";
+    BOOST_CHECK_EXCEPTION(with_contact_model<FrictionalModels>(spec, [](const auto&) {}),
+                          std::invalid_argument, [](const std::invalid_argument& e) {
+                              return std::string(e.what()).find(
+                                         "hooke/mass_velocity/mindlin/force/none is not "
+                                         "compiled in") != std::string::npos;
+                          });
 }
 
 BOOST_AUTO_TEST_CASE(
@@ -280,7 +595,7 @@ namespace {
 
 /// Worst |E_total(t) - E_total(t_1)| over an oblique damped stick-slip impact, relative to
 /// the incident kinetic energy, at dt = T_c / steps.
-template <int D> double frictional_ledger_drift(double steps) {
+template <int D> double frictional_ledger_drift(double steps, double tangential_damping = 0.0) {
     using M = ContactModel<normal::Hooke, damping::Viscous, tangential::LinearHistory>;
     const double r = 5e-3, m = particle_mass<D>(2600.0, r),
                  k = 1e5 * m / particle_mass<3>(2600.0, r);
@@ -291,6 +606,7 @@ template <int D> double frictional_ledger_drift(double steps) {
     body.shear_stiffness = 2.0 / 7.0 * k;
     body.friction = wall.friction = 0.3;
     body.damping_ratio = wall.damping_ratio = 0.2;
+    body.tangential_damping = wall.tangential_damping = tangential_damping;
     scene.materials = {body, wall};
     const Vec<D> up = Vec<D>::Unit(D - 1), along = Vec<D>::Unit(0);
     scene.particles.add((r + 3.5 * dt * speed) * up, 0.5 * speed * along - speed * up, r, m);
@@ -337,6 +653,25 @@ BOOST_AUTO_TEST_CASE(
         BOOST_TEST(order <= 2.3);
         BOOST_TEST(drift.back() <= 1e-5);
     }
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_ledger_books_the_tangential_dashpot_under_slip,
+    *boost::unit_test::description(
+        "the same impact with the tangential dashpot (xgammat 0.5): the ledger term slip holds "
+        "the dashpot's dissipation too, so the total still drifts only at observed order 2 "
+        "(band [1.8, 2.3]) over dt = T_c/50 ... T_c/800 in 3D, below 1e-5 at T_c/800.")) {
+    std::vector<double> dt, drift;
+    for (double steps : {50.0, 100.0, 200.0, 400.0, 800.0}) {
+        dt.push_back(1.0 / steps);
+        drift.push_back(frictional_ledger_drift<3>(steps, 0.5));
+    }
+    const double order = cases::observed_order(dt, drift);
+    BOOST_TEST_MESSAGE("3D ledger drift with the tangential dashpot "
+                       << drift.front() << " ... " << drift.back() << ", observed order " << order);
+    BOOST_TEST(order >= 1.8);
+    BOOST_TEST(order <= 2.3);
+    BOOST_TEST(drift.back() <= 1e-5);
 }
 
 BOOST_AUTO_TEST_CASE(

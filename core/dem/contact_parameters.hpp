@@ -43,6 +43,14 @@ inline double hertz_stiffness_pfc(double shear_modulus, double poisson_ratio, do
     return 2.0 * shear_modulus * std::sqrt(2.0 * radius_pfc) / (3.0 * (1.0 - poisson_ratio));
 }
 
+/// Mindlin's tangent shear stiffness per sqrt(overlap) in PFC's convention, k_M = 8 G* sqrt(R*)
+/// with G* = G/(2 (2 - nu)) and R* = R~/2, i.e. k_M = 2 G sqrt(2 R~) / (2 - nu) [N/m^1.5]: the
+/// contact's k_t = k_M delta^{1/2} (dem/material.hpp, mix_elastic_constants, derives it and
+/// states what it is for two bodies and against a wall). shear_modulus G [Pa], nu in (-1, 0.5].
+inline double mindlin_stiffness_pfc(double shear_modulus, double poisson_ratio, double radius_pfc) {
+    return 2.0 * shear_modulus * std::sqrt(2.0 * radius_pfc) / (2.0 - poisson_ratio);
+}
+
 /// PFC linear "deformability" stiffness k_n = A E* / L [N/m]: A = pi r^2 (3D) or 2 r t (2D,
 /// thickness t), r the smaller radius (the ball radius against a wall), L = R1 + R2 for two
 /// balls and the ball radius against a wall.

@@ -26,6 +26,10 @@ struct Material {
     double poisson_ratio = 0.0;
     /// Coulomb friction coefficient mu >= 0 (a pair takes the smaller, thesis §2.2).
     double friction = 0.0;
+    /// The tangential dashpot's ratio to the normal one, LAMMPS's xgammat >= 0 [-] (a pair
+    /// takes the mean): eta_t = xgammat eta_n, eta_n the normal damping sub-model's
+    /// coefficient. 0 (the default) is no tangential dashpot.
+    double tangential_damping = 0.0;
     /// Rolling friction coefficient mu_r >= 0 (a pair takes the smaller) and the rolling
     /// dashpot's ratio eta_r >= 0 (a pair takes the mean): Ai et al. (2011) model C.
     double rolling_friction = 0.0;
@@ -57,6 +61,17 @@ inline double mean_parameter(double a, double b) {
 
 /// PFC's Hertz-Mindlin rule: two deformable bodies take the mean G and nu; a rigid body
 /// (infinite G) contributes nothing, so the contact takes the other body's constants.
+/// Both normal::Hertz and tangential::MindlinForce read the contact's stiffness from these G,
+/// nu and PFC's radius R~ (hertz_radius_pfc): k_H = 2 G sqrt(2 R~)/(3 (1 - nu)) and
+/// k_t = 8 G* sqrt(R* delta) with
+///   G* = G / (2 (2 - nu)),  R* = R~ / 2,   i.e. k_t = 2 G sqrt(2 R~ delta) / (2 - nu).
+/// For two bodies of the same G, nu this is Mindlin's 1/G* = (2 - nu1)/G1 + (2 - nu2)/G2 with
+/// R* = R1 R2/(R1 + R2), and it equals PFC's Hertz-Mindlin shear stiffness
+/// k_s = 2 (3 G^2 (1 - nu) R~)^{1/3} / (2 - nu) F_n^{1/3} at F_n = k_H delta^{3/2}. For a body
+/// on a rigid wall PFC's rule gives the body's G, nu and R~ = R, so G* = G/(2 (2 - nu)) and
+/// R* = R/2: 1/sqrt(8) of Mindlin's rigid-wall value 8 G/(2 - nu) sqrt(R delta), as PFC's k_H is
+/// of Hertz's; k_t / (dF_n/d delta) = 2 (1 - nu)/(2 - nu) either way. Two bodies of different
+/// G or nu take the mean constants (PFC), not Mindlin's series rule.
 struct MixedElasticConstants {
     double shear_modulus; ///< [Pa]
     double poisson_ratio; ///< [-]

@@ -25,15 +25,6 @@ namespace demefg::dem {
 /// LAMMPS pair granular's `limit_damping` keyword).
 enum class TensionPolicy { full, no_tension };
 
-/// The normal part of one evaluation [N, N/m, N s/m, J].
-struct NormalForce {
-    double spring = 0.0;              ///< spring force (>= 0)
-    double dashpot = 0.0;             ///< dashpot force as applied (after the clamp)
-    double total = 0.0;               ///< spring + dashpot, repulsive positive
-    double tangent_stiffness = 0.0;   ///< dF_spring/d delta, for the stability check
-    double damping_coefficient = 0.0; ///< c, for the stability check
-};
-
 template <class Normal, class Damping, class Tangential = tangential::None,
           class Rolling = rolling::None>
 struct ContactModel {
@@ -95,8 +86,9 @@ struct ContactModel {
     }
 
     /// Evaluate the contact: normal spring, dashpot, clamp; then the tangential force
-    /// against the Coulomb limit of the clamped normal force, and the rolling torque against
-    /// its limit.
+    /// against the Coulomb limit of the clamped normal force (the tangential sub-model reads
+    /// the normal dashpot's coefficient too: its own dashpot is a multiple of it), and the
+    /// rolling torque against its limit.
     template <int D>
     Output<D> evaluate(const ContactKinematics<D>& k, const Pair& p, History<D>& h) const {
         Output<D> out;
@@ -115,7 +107,7 @@ struct ContactModel {
             f.dashpot = -f.spring;
         }
         if constexpr (Tangential::active)
-            out.tangential = Tangential::evaluate(p.tangential, k, f.total, h.tangential);
+            out.tangential = Tangential::evaluate(p.tangential, k, f, h.tangential);
         if constexpr (Rolling::active)
             out.rolling = Rolling::evaluate(p.rolling, k, f.total, f.tangent_stiffness, h.rolling);
         return out;

@@ -18,7 +18,7 @@ struct ContactModelSpec {
     std::string normal = "hooke"; ///< hooke | hertz
     std::string damping =
         "none"; ///< none | viscous | stiffness_proportional | mass_velocity | velocity
-    std::string tangential = "none"; ///< none | linear_history
+    std::string tangential = "none"; ///< none | linear_history | mindlin/force
     std::string rolling = "none";    ///< none | epsd
     TensionPolicy tension = TensionPolicy::full;
     damping::DashpotStiffness dashpot_stiffness = damping::DashpotStiffness::tangent;
@@ -46,6 +46,24 @@ using DampingVariants = ModelList<
 
 /// The frictionless models (normal laws only: what the normal-contact cases need).
 using FrictionlessModels = DampingVariants<tangential::None>;
+
+/// Hertz with every damping sub-model and the tangential sub-model T.
+template <class T>
+using HertzDampingVariants =
+    ModelList<ContactModel<normal::Hertz, damping::None, T>,
+              ContactModel<normal::Hertz, damping::Viscous, T>,
+              ContactModel<normal::Hertz, damping::StiffnessProportional, T>,
+              ContactModel<normal::Hertz, damping::MassVelocity, T>,
+              ContactModel<normal::Hertz, damping::Velocity, T>>;
+
+/// Two allow-lists as one.
+template <class... A, class... B>
+ModelList<A..., B...> concatenate(ModelList<A...>, ModelList<B...>);
+
+/// The frictional models: hooke and hertz with each damping and linear_history (its
+/// tangential dashpot a material parameter), and hertz with each damping and mindlin/force.
+using FrictionalModels = decltype(concatenate(DampingVariants<tangential::LinearHistory>{},
+                                              HertzDampingVariants<tangential::MindlinForce>{}));
 
 template <class Model> bool model_matches(const ContactModelSpec& s) {
     return s.normal == Model::normal_type::name && s.damping == Model::damping_type::name &&

@@ -1,12 +1,26 @@
 // Normal sub-models (LAMMPS pair granular names: `hooke`, `hertz`): force, tangent and
 // secant stiffness and strain energy as functions of the overlap delta [m] >= 0 and of the
-// pair's parameter, which prepare() builds once when the contact opens. Stateless.
+// pair's parameter, which prepare() builds once when the contact opens. Stateless. Also the
+// normal part of one evaluation (NormalForce), which the tangential and rolling sub-models read.
 #pragma once
 
 #include "dem/contact_parameters.hpp"
 #include "dem/material.hpp"
 
 #include <cmath>
+
+namespace demefg::dem {
+
+/// The normal part of one evaluation [N, N/m, N s/m, J].
+struct NormalForce {
+    double spring = 0.0;              ///< spring force (>= 0)
+    double dashpot = 0.0;             ///< dashpot force as applied (after the clamp)
+    double total = 0.0;               ///< spring + dashpot, repulsive positive
+    double tangent_stiffness = 0.0;   ///< dF_spring/d delta, for the stability check
+    double damping_coefficient = 0.0; ///< c, for the stability check
+};
+
+} // namespace demefg::dem
 
 namespace demefg::dem::normal {
 
