@@ -1,7 +1,8 @@
 // Self-tests of the oblique contact ODE oracle (oracles/contact/oblique_contact_ode.hpp): its
 // limits -- gross sliding (the rigid impulse map), stick throughout (a closed-form tangential
-// oscillation), the normal motion untouched by friction (the contact_ode oracle) -- and its
-// energy balance, before any frictional DEM kernel is compared with it.
+// oscillation, undamped and with the tangential dashpot), the normal motion untouched by
+// friction (the contact_ode oracle) -- and its energy balance with and without the tangential
+// dashpot, before any frictional DEM kernel is compared with it.
 //
 // Error model: |error| <= rel |expected| + abs_floor. The ODE runs at rtol = 1e-12 with
 // atol = 1e-2 rtol x (peak overlap, largest speed, its force, energy, impulse). As for the
@@ -329,6 +330,168 @@ BOOST_AUTO_TEST_CASE(the_contact_starts_in_slip_when_the_spring_outruns_the_cap,
     BOOST_TEST((solve_oblique_contact_ode(input).initial_regime == ContactRegime::stick));
 }
 
+BOOST_AUTO_TEST_CASE(
+    a_tangential_dashpot_in_stick_is_a_damped_oscillation_of_the_slip,
+    *boost::unit_test::description(
+        "hooke with a viscous dashpot (zeta 0.2) and linear_history with the tangential dashpot "
+        "eta_t = xgammat c (xgammat 0.5, 2), mu large: the slip is the damped oscillator u'' + "
+        "A eta_t u' + A k_t u = 0 (A = (1 + 1/kappa)/m, u(0) = u0, u'(0) = -A eta_t u0) until "
+        "the normal force falls to 0 at t* = (pi - atan2(2 beta omega_d, omega_0^2 - 2 beta^2)) "
+        "/ omega_d, and then slides freely (F_t = 0): u' = u(t*)")) {
+    struct Case {
+        const char* name;
+        double stiffness_ratio;
+        double dashpot_ratio;
+        ParticleShape shape;
+    };
+    const Case cases[] = {
+        {"sphere, k_t/k_n = 2/7, xgammat 0.5", 2.0 / 7.0, 0.5, ParticleShape::solid_sphere},
+        {"disc, k_t/k_n = 0.8, xgammat 2", 0.8, 2.0, ParticleShape::disc}};
+    constexpr double zeta = 0.2, friction = 1e8;
+    for (const Case& c : cases) {
+        ObliqueContactInput input = hooke_contact(zeta, c.stiffness_ratio, c.shape);
+        input.friction = friction;
+        input.tangential_damping = c.dashpot_ratio;
+        input.tangential_velocity = impact_speed;
+        input.spin = 0.5 * impact_speed / sphere_radius; // u0 = V/2
+        const ObliqueContactResult ode = solve_oblique_contact_ode(input);
+        // the normal motion: delta = (V/omega_d) e^{-beta t} sin(omega_d t)
+        const double omega_0 = std::sqrt(normal_stiffness / sphere_mass);
+        const double beta = zeta * omega_0, omega_d = omega_0 * std::sqrt(1.0 - zeta * zeta);
+        const double t_star =
+            (pi - std::atan2(2.0 * beta * omega_d, omega_0 * omega_0 - 2.0 * beta * beta)) /
+            omega_d;
+        const double c_n = 2.0 * zeta * std::sqrt(sphere_mass * normal_stiffness);
+        // the tangential oscillator
+        const double kappa = input.inertia_factor;
+        const double mobility = (1.0 + 1.0 / kappa) / sphere_mass; // A
+        const double eta = c.dashpot_ratio * c_n;
+        const double beta_t = 0.5 * mobility * eta;
+        const double omega_dt = std::sqrt(mobility * input.tangential_stiffness - beta_t * beta_t);
+        const double u0 = ode.incident_slip;
+        const auto slip_at = [&](double t) {
+            return u0 * std::exp(-beta_t * t) *
+                   (std::cos(omega_dt * t) - beta_t / omega_dt * std::sin(omega_dt * t));
+        };
+        const double slip_rate = -u0 * std::exp(-beta_t * t_star) *
+                                 (omega_dt + beta_t * beta_t / omega_dt) *
+                                 std::sin(omega_dt * t_star);
+        // The contact slips from where mu N = |F_t|, tau = |F_t| / (mu dN/dt) before t*, with
+        // dN/dt = k_n delta_dot(t*) (delta_ddot = 0 where F_n = 0): the slip changes u by at
+        // most 2 A |F_t| tau against the stick solution, the bound added to the tolerance.
+        const double end_force = std::abs(slip_rate) / mobility;
+        const double end_overlap_rate =
+            impact_speed * std::exp(-beta * t_star) *
+            (std::cos(omega_d * t_star) - beta / omega_d * std::sin(omega_d * t_star));
+        const double end_slip_bound = 2.0 * mobility * end_force * end_force /
+                                      (friction * normal_stiffness * std::abs(end_overlap_rate));
+        BOOST_TEST_MESSAGE(c.name << ": switches " << ode.switches.size() << ", u' "
+                                  << ode.rebound_slip << " vs " << slip_at(t_star)
+                                  << ", slip bound " << end_slip_bound << " m/s, D_t "
+                                  << ode.energy.tangential_dashpot_dissipation << " J");
+        BOOST_TEST((ode.initial_regime == ContactRegime::stick), c.name);
+        // the slip on the vanishing cap, and its direction reset to sign(u) once N = 0
+        BOOST_TEST((ode.switches.size() == 1u || ode.switches.size() == 2u), c.name);
+        BOOST_TEST(ode.switches.front().time <= t_star, c.name);
+        Comparison slip(std::string("u' ") + c.name, smooth_ode_rel,
+                        ode_abs_floor * impact_speed + end_slip_bound);
+        slip.check(ode.rebound_slip, slip_at(t_star), c.name);
+        const double expected_velocity =
+            input.tangential_velocity - (u0 - slip_at(t_star)) * kappa / (1.0 + kappa);
+        Comparison velocity(std::string("v_t' ") + c.name, smooth_ode_rel,
+                            ode_abs_floor * impact_speed + end_slip_bound);
+        velocity.check(ode.tangential_velocity, expected_velocity, c.name);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_energy_balances_with_the_tangential_dashpot,
+    *boost::unit_test::description(
+        "with the tangential dashpot (xgammat 0.5 and 1) the ledger K + U_n + E_t + D_n + D_t + "
+        "D_slip + W_k equals K0 to the integration tolerance, through stick-slip switches, for "
+        "hooke viscous + linear_history (both lever arms) and hertz stiffness-proportional + "
+        "mindlin; D_t = int eta_t u^2 dt > 0")) {
+    ObliqueContactInput hooke =
+        struck(hooke_contact(0.2, 0.8, ParticleShape::solid_sphere), 0.3, impact_speed);
+    hooke.tangential_damping = 0.5;
+    ObliqueContactInput mid_overlap = hooke;
+    mid_overlap.lever_arm = LeverArm::mid_overlap;
+    mid_overlap.spin = 0.5 * impact_speed / sphere_radius;
+    ObliqueContactInput proportional =
+        struck(hertz_mindlin_contact(OdeDashpot::stiffness_proportional, 1e-5, ParticleShape::disc),
+               0.3, 0.5 * impact_speed);
+    proportional.tangential_damping = 1.0;
+    const Case cases[] = {
+        {"hooke viscous + linear_history + dashpot", hooke, smooth_ode_rel},
+        {"the same, lever arm R - delta/2, spin", mid_overlap, smooth_ode_rel},
+        {"hertz stiffness-proportional + mindlin + dashpot", proportional, hertz_ode_rel}};
+    for (const Case& c : cases) {
+        const ObliqueContactResult ode = solve_oblique_contact_ode(c.input);
+        const EnergyBudget& e = ode.energy;
+        BOOST_TEST_MESSAGE(c.name << ": switches " << ode.switches.size() << "; K0 "
+                                  << e.initial_kinetic << ", K " << e.final_kinetic << ", E_t "
+                                  << e.tangential_strain << ", D_n " << e.normal_dissipation
+                                  << ", D_t " << e.tangential_dashpot_dissipation << ", D_slip "
+                                  << e.slip_dissipation << ", W_k " << e.stiffness_change_work
+                                  << "; imbalance/K0 " << e.imbalance / e.initial_kinetic);
+        BOOST_TEST(!ode.switches.empty(), c.name);
+        BOOST_TEST(e.tangential_dashpot_dissipation > 1e-3 * e.initial_kinetic, c.name);
+        Comparison balance(std::string("energy imbalance / K0 ") + c.name, 0.0, c.rel);
+        balance.check(e.imbalance / e.initial_kinetic, 0.0, c.name);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_vanishing_tangential_dashpot_gives_the_dashpot_free_rebound,
+    *boost::unit_test::description(
+        "xgammat = 1e-9 (the dashpot's state, right-hand side and switch functions) changes the "
+        "rebound of a stick-slip impact by O(1e-9) against xgammat = 0 (the dashpot-free law): "
+        "no term of the dashpot path is left over when it is small, for hooke viscous + "
+        "linear_history and hertz viscous + mindlin")) {
+    const ObliqueContactInput hooke =
+        struck(hooke_contact(0.2, 0.8, ParticleShape::solid_sphere), 0.3, impact_speed);
+    const ObliqueContactInput tsuji =
+        struck(hertz_mindlin_contact(OdeDashpot::viscous, 0.1, ParticleShape::solid_sphere), 0.3,
+               impact_speed, 0.5 * impact_speed / sphere_radius);
+    const Case cases[] = {{"hooke viscous + linear_history", hooke, smooth_ode_rel},
+                          {"hertz viscous + mindlin", tsuji, hertz_ode_rel}};
+    constexpr double small_ratio = 1e-9;
+    for (const Case& c : cases) {
+        ObliqueContactInput damped = c.input;
+        damped.tangential_damping = small_ratio;
+        const ObliqueContactResult a = solve_oblique_contact_ode(c.input);
+        const ObliqueContactResult b = solve_oblique_contact_ode(damped);
+        // the rebound moves by O(xgammat) times the slip scale; 1e3 xgammat is far above it
+        // and far below any term the dashpot path could get wrong at O(1)
+        Comparison velocity(std::string("v_t' ") + c.name, 0.0,
+                            c.rel * impact_speed + 1e3 * small_ratio * impact_speed);
+        velocity.check(b.tangential_velocity, a.tangential_velocity, c.name);
+        Comparison spin(std::string("omega' ") + c.name, 0.0,
+                        (c.rel + 1e3 * small_ratio) * impact_speed / sphere_radius);
+        spin.check(b.spin, a.spin, c.name);
+        BOOST_TEST(a.switches.size() == b.switches.size(), c.name);
+        BOOST_TEST(b.energy.tangential_dashpot_dissipation > 0.0, c.name);
+        BOOST_TEST(a.energy.tangential_dashpot_dissipation == 0.0, c.name);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    with_the_dashpot_the_contact_starts_in_slip_when_its_force_outruns_the_cap,
+    *boost::unit_test::description(
+        "hooke viscous with linear_history and the tangential dashpot: at touch F_t = -eta_t u0 "
+        "and mu N = mu c V (the springs start at 0), so the contact starts in slip iff "
+        "xgammat |u0| >= mu V")) {
+    ObliqueContactInput input = hooke_contact(0.2, 0.8, ParticleShape::solid_sphere);
+    input.friction = 0.3;
+    input.tangential_damping = 0.5;
+    const double threshold = input.friction * impact_speed / input.tangential_damping;
+    constexpr double margin = 1e-3; // above the spring terms k eps ~ 1e-9 c at the probe
+    input.tangential_velocity = (1.0 + margin) * threshold;
+    BOOST_TEST((solve_oblique_contact_ode(input).initial_regime == ContactRegime::slip));
+    input.tangential_velocity = (1.0 - margin) * threshold;
+    BOOST_TEST((solve_oblique_contact_ode(input).initial_regime == ContactRegime::stick));
+}
+
 BOOST_AUTO_TEST_CASE(one_call_costs_milliseconds,
                      *boost::unit_test::description(
                          "one Hertz-Mindlin oblique contact with switches at rtol 1e-10 (time "
@@ -348,6 +511,16 @@ BOOST_AUTO_TEST_CASE(one_call_costs_milliseconds,
     BOOST_TEST_MESSAGE("oblique contact ODE: " << elapsed.count() / calls << " us per call, "
                                                << last.steps << " CVODE steps, "
                                                << last.switches.size() << " switches");
+    BOOST_TEST(last.restitution_coefficient > 0.0);
+    input.tangential_damping = 0.5;
+    const auto damped_start = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i)
+        last = solve_oblique_contact_ode(input);
+    const std::chrono::duration<double, std::micro> damped_elapsed =
+        std::chrono::steady_clock::now() - damped_start;
+    BOOST_TEST_MESSAGE("with the tangential dashpot (xgammat 0.5): "
+                       << damped_elapsed.count() / calls << " us per call, " << last.steps
+                       << " CVODE steps, " << last.switches.size() << " switches");
     BOOST_TEST(last.restitution_coefficient > 0.0);
 }
 
@@ -371,4 +544,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_argument,
     bad = good;
     bad.tangential_stiffness = 0.0;
     rejects([&] { solve_oblique_contact_ode(bad); }, {"tangential_stiffness", "(0, inf)"});
+    bad = good;
+    bad.tangential_damping = -0.5;
+    rejects([&] { solve_oblique_contact_ode(bad); }, {"tangential_damping", "-0.5", "[0, inf)"});
 }

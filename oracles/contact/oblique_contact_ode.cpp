@@ -46,6 +46,9 @@ enum StateIndex : std::size_t {
     normal_impulse,     ///< int N dt [N s]
     slip_work,          ///< W_slip [J]
     stiffness_work,     ///< W_k [J]
+    dashpot_free_size,  ///< the state without a tangential dashpot ends here
+    tangential_dashpot = dashpot_free_size, ///< D_t [J]
+    slip_dashpot,                           ///< D_t,slip [J]
     state_size
 };
 
@@ -91,8 +94,16 @@ struct ObliqueModel {
     double radius = 0.0;
     double inertia_factor = 0.0;
     LeverArm lever_arm = LeverArm::fixed;
+    double dashpot_ratio = 0.0; ///< xgammat
     ContactRegime regime = ContactRegime::stick;
     double slip_direction = 1.0; ///< s = +-1 in slip
+
+    /// A tangential dashpot acts (xgammat > 0 on a normal dashpot); without one the state and
+    /// every formula are those of the dashpot-free law.
+    bool has_dashpot() const { return dashpot_ratio > 0.0 && normal.dashpot_coefficient > 0.0; }
+    std::size_t state_length() const { return has_dashpot() ? state_size : dashpot_free_size; }
+    /// eta_t = xgammat c(delta) [N s/m].
+    double dashpot(double delta) const { return dashpot_ratio * normal.dashpot_rate(delta); }
 
     double mass() const { return normal.mass; }
     double inertia() const { return inertia_factor * normal.mass * radius * radius; }
@@ -108,10 +119,27 @@ struct ObliqueModel {
     double slip(const double* y) const {
         return y[centre_velocity] - arm(y[overlap]) * y[spin_rate];
     }
-    /// The spring force: the state in stick, the cap -mu N s in slip [N].
+    /// The spring force S: the state in stick; in slip the cap -mu N s, plus eta_t u with the
+    /// dashpot [N].
     double spring(const double* y) const {
         if (regime == ContactRegime::stick) return y[spring_force];
+        const double cap =
+            -friction * compressive_force(y[overlap], y[overlap_rate]) * slip_direction;
+        return has_dashpot() ? cap + dashpot(y[overlap]) * slip(y) : cap;
+    }
+    /// The tangential force F_t: S - eta_t u in stick, the cap -mu N s in slip [N].
+    double force(const double* y) const {
+        if (regime == ContactRegime::stick)
+            return has_dashpot() ? y[spring_force] - dashpot(y[overlap]) * slip(y)
+                                 : y[spring_force];
         return -friction * compressive_force(y[overlap], y[overlap_rate]) * slip_direction;
+    }
+    /// du/dt [m/s^2] under the force F_t.
+    double slip_acceleration(const double* y, double tangential_force) const {
+        const double a = arm(y[overlap]);
+        const double rate = tangential_force * (1.0 / mass() + a * a / inertia());
+        return lever_arm == LeverArm::mid_overlap ? rate + 0.5 * y[overlap_rate] * y[spin_rate]
+                                                  : rate;
     }
     /// The switch function of the current regime (header comment): g_stick = mu N - |S|;
     /// g_slip = w (s k_t u - mu dN/dt) with w = delta^{1-q} for q > 0 dashpots, 1 otherwise.
@@ -119,7 +147,7 @@ struct ObliqueModel {
         const double delta = y[overlap];
         const double rate = y[overlap_rate];
         if (regime == ContactRegime::stick) {
-            return friction * compressive_force(delta, rate) - std::abs(y[spring_force]);
+            return friction * compressive_force(delta, rate) - std::abs(force(y));
         }
         // force_rate_sign is dF/dt (q = 0) or dF/dt delta^{1-q} (q > 0); dN/dt = 0 for F <= 0
         const double cap_rate =
@@ -127,7 +155,18 @@ struct ObliqueModel {
         const double weight = normal.dashpot_exponent > 0.0
                                   ? std::pow(std::max(delta, 0.0), 1.0 - normal.dashpot_exponent)
                                   : 1.0;
-        return weight * slip_direction * tangential.tangent_stiffness(delta) * slip(y) - cap_rate;
+        const double u = slip(y);
+        if (!has_dashpot())
+            return weight * slip_direction * tangential.tangent_stiffness(delta) * u - cap_rate;
+        if (normal.force(delta, rate) <= 0.0) return 1.0; // no force sticks on a zero cap
+        // d(eta_t u)/dt = eta_t' delta_dot u + eta_t du/dt; eta_t = xgammat c0 delta^q, so
+        // weight eta_t' delta_dot = xgammat c0 q delta_dot (0 for q = 0)
+        const double weighted_dashpot_rate =
+            dashpot_ratio * normal.dashpot_coefficient * normal.dashpot_exponent * rate;
+        const double trial_rate = weight * (tangential.tangent_stiffness(delta) * u +
+                                            dashpot(delta) * slip_acceleration(y, force(y))) +
+                                  weighted_dashpot_rate * u;
+        return slip_direction * trial_rate - cap_rate;
     }
 };
 
@@ -138,7 +177,8 @@ int oblique_rhs(double /*t*/, N_Vector y_vector, N_Vector ydot_vector, void* use
     const double delta = y[overlap];
     const double rate = y[overlap_rate];
     const double u = model.slip(y);
-    const double tangential_force = model.spring(y);
+    const double tangential_force = model.force(y);
+    const double spring = model.spring(y);
     const bool stick = model.regime == ContactRegime::stick;
     ydot[overlap] = rate;
     ydot[overlap_rate] = model.normal.acceleration(delta, rate);
@@ -150,9 +190,13 @@ int oblique_rhs(double /*t*/, N_Vector y_vector, N_Vector ydot_vector, void* use
     // friction work on the body, -F_t u = mu N s u (slip); the stiffness change of the
     // incremental spring, -(S^2/2) d(1/k_t)/dt (stick; in slip it is part of the cap's C)
     ydot[slip_work] = stick ? 0.0 : -tangential_force * u;
-    ydot[stiffness_work] = stick ? -0.5 * tangential_force * tangential_force *
-                                       model.tangential.inverse_stiffness_rate(delta, rate)
-                                 : 0.0;
+    ydot[stiffness_work] =
+        stick ? -0.5 * spring * spring * model.tangential.inverse_stiffness_rate(delta, rate) : 0.0;
+    if (model.has_dashpot()) { // the tangential dashpot's eta_t u^2, in all and in slip
+        const double power = model.dashpot(delta) * u * u;
+        ydot[tangential_dashpot] = power;
+        ydot[slip_dashpot] = stick ? 0.0 : power;
+    }
     return 0;
 }
 
@@ -220,6 +264,7 @@ void validate(const ObliqueContactInput& input) {
     require(std::isfinite(input.spin), "spin", input.spin, "(-inf, inf)");
     require(input.lever_arm == LeverArm::fixed || input.lever_arm == LeverArm::mid_overlap,
             "lever_arm", static_cast<double>(input.lever_arm), "{fixed, mid_overlap}");
+    require_non_negative("tangential_damping", input.tangential_damping);
 }
 
 ObliqueModel make_model(const ObliqueContactInput& input) {
@@ -230,6 +275,7 @@ ObliqueModel make_model(const ObliqueContactInput& input) {
     model.radius = input.radius;
     model.inertia_factor = input.inertia_factor;
     model.lever_arm = input.lever_arm;
+    model.dashpot_ratio = input.tangential_damping;
     return model;
 }
 
@@ -246,7 +292,8 @@ void set_initial_regime(ObliqueModel& model, double incident_slip, double speed,
         return;
     }
     const double eps = initial_regime_probe * contact_time;
-    const double trial = std::abs(incident_slip) * model.tangential.trial_integral(speed, eps);
+    double trial = std::abs(incident_slip) * model.tangential.trial_integral(speed, eps);
+    if (model.has_dashpot()) trial += model.dashpot(speed * eps) * std::abs(incident_slip);
     const double cap = model.friction * model.compressive_force(speed * eps, speed);
     model.regime = trial >= cap ? ContactRegime::slip : ContactRegime::stick;
 }
@@ -273,6 +320,8 @@ State absolute_tolerances(const ObliqueContactInput& input, const ContactScales&
     atol[normal_impulse] = a * mass * speed;
     atol[slip_work] = a * energy;
     atol[stiffness_work] = a * energy;
+    atol[tangential_dashpot] = a * energy;
+    atol[slip_dashpot] = a * energy;
     return atol;
 }
 
@@ -284,7 +333,12 @@ enum class PhaseEnd { contact_end, regime_switch, cap_vanishes };
 PhaseEnd integrate_phase(ObliqueModel& model, double& time, State& y, long& steps,
                          const ObliqueContactInput& input, const State& atol,
                          const ContactScales& scales) {
-    CvodeSession session(&oblique_rhs, &model, time, y, input.normal.relative_tolerance, atol);
+    // without a tangential dashpot its two quadratures are left out: the dashpot-free law is
+    // integrated exactly as it was before the dashpot existed
+    const std::size_t length = model.state_length();
+    CvodeSession session(&oblique_rhs, &model, time, std::span<const double>(y.data(), length),
+                         input.normal.relative_tolerance,
+                         std::span<const double>(atol.data(), length));
     // all roots on decreasing crossings: delta falls to 0; the regime's g falls through 0;
     // F_n falls through 0 (a tensile dashpot force near the end of contact)
     const std::array<int, oblique_root_count> directions{-1, -1, -1};
@@ -308,7 +362,7 @@ PhaseEnd integrate_phase(ObliqueModel& model, double& time, State& y, long& step
             continue; // in stick, g_stick = -|S| already reports the vanishing cap
         }
         time = session.time();
-        for (std::size_t i = 0; i < state_size; ++i)
+        for (std::size_t i = 0; i < length; ++i)
             y[i] = session.state(i);
         steps += session.num_steps();
         // the cap vanishing comes first: g_slip jumps where dN/dt drops to 0 with N, so a
@@ -325,12 +379,13 @@ double tangential_energy(const ObliqueModel& model, const State& y) {
 
 /// At a switch: the regime changes and the spring is put on the cap (slip) or taken off it at
 /// its cap value (stick); the cap-held energy change C is accumulated over the slip phase.
-/// Slip is entered in the direction the spring resists, s = -sign(S); with no cap (N = 0,
-/// S = 0) in the direction of the slip itself, s = sign(u), so that g_slip = k_t |u| >= 0.
+/// Slip is entered in the direction the force resists, s = -sign(F_t); with no cap (N = 0,
+/// F_t = 0) in the direction of the slip itself, s = sign(u), so that g_slip = k_t |u| >= 0.
 void switch_regime(ObliqueModel& model, State& y, double& cap_energy_change) {
     if (model.regime == ContactRegime::stick) {
         const bool capped = model.compressive_force(y[overlap], y[overlap_rate]) > 0.0;
-        model.slip_direction = capped ? -sign_of(y[spring_force]) : sign_of(model.slip(y.data()));
+        model.slip_direction =
+            capped ? -sign_of(model.force(y.data())) : sign_of(model.slip(y.data()));
         model.regime = ContactRegime::slip;
         cap_energy_change -= tangential_energy(model, y);
     } else {
@@ -369,14 +424,15 @@ ObliqueContactResult collect_result(const ObliqueModel& model, const State& y,
         0.5 * inertia * y[spin_rate] * y[spin_rate];
     e.tangential_strain = tangential_energy(model, y);
     e.normal_dissipation = y[normal_dissipation];
+    e.tangential_dashpot_dissipation = y[tangential_dashpot];
     e.slip_work = y[slip_work];
-    e.slip_dissipation = y[slip_work] - cap_energy_change;
+    e.slip_dissipation = y[slip_work] - cap_energy_change - y[slip_dashpot];
     e.stiffness_change_work = y[stiffness_work];
     // the normal spring and gravity terms, U_n(delta) - m g delta, at the end overlap (~0)
     const double normal_potential = model.normal.energy(y[overlap], 0.0);
-    e.imbalance =
-        e.initial_kinetic - (e.final_kinetic + normal_potential + e.tangential_strain +
-                             e.normal_dissipation + e.slip_dissipation + e.stiffness_change_work);
+    e.imbalance = e.initial_kinetic -
+                  (e.final_kinetic + normal_potential + e.tangential_strain + e.normal_dissipation +
+                   e.tangential_dashpot_dissipation + e.slip_dissipation + e.stiffness_change_work);
     return r;
 }
 

@@ -32,42 +32,61 @@
 //     scale the stored history by a(t)/a(t - dt) while the contact unloads). The incremental
 //     spring is not conservative: S^2/(2 k_t) changes with delta at fixed S, and the energy it
 //     gains or loses this way is reported (stiffness_change_work).
-// There is no tangential dashpot: in stick the tangential force is the spring force alone.
+//   The tangential dashpot (LAMMPS `tangential linear_history kt xgammat mu`, `mindlin/force
+//     kt xgammat mu`): eta_t(delta) = xgammat c(delta), c the normal dashpot's coefficient, and
+//     F_t = S - eta_t u while it is below the cap. On the cap LAMMPS resets the history so that
+//     the capped force is again S - eta_t u: S = F_t + eta_t u, i.e. in slip the spring holds
+//     -mu N s + eta_t u (not the cap). xgammat = 0 (or no normal dashpot) is the law without
+//     it, integrated exactly as before (the same state, the same right-hand side).
 //
 // Regimes and their switches (each a CVODE root; on a root the regime switches and a new
 // CVODE run starts at (t, y), so no step straddles the discontinuity of the right-hand side):
-//   stick: F_t = S, dS/dt = -k_t u. Ends (-> slip) when g_stick = mu N - |S| falls through 0.
-//          The slip direction is then s = -sign(S), and S is held on the cap.
-//   slip:  F_t = S = -mu N s (the spring held at the cap, moving with N). Ends (-> stick) when
-//          the spring would leave the cap: the stick law would change |S| at k_t s u while
-//          the cap changes at mu dN/dt, so slip persists while
-//            g_slip = s k_t u - mu dN/dt >= 0,
+//   stick: F_t = S - eta_t u, dS/dt = -k_t u. Ends (-> slip) when g_stick = mu N - |F_t| falls
+//          through 0. The slip direction is then s = -sign(F_t), and F_t is held on the cap.
+//   slip:  F_t = -mu N s (held at the cap, moving with N; S = F_t + eta_t u). Ends (-> stick)
+//          when the force would leave the cap: the stick law would change |F_t| at
+//          s (k_t u + d(eta_t u)/dt) while the cap changes at mu dN/dt, so slip persists while
+//            g_slip = s (k_t u + eta_t' delta_dot u + eta_t du/dt) - mu dN/dt >= 0,
+//          du/dt = F_t (1/m + arm^2/I) (+ delta_dot omega / 2 with the mid_overlap arm). Without
+//          the dashpot this is g_slip = s k_t u - mu dN/dt:
 //          i.e. while the plastic slip rate u_p = u - dS/dt / k_t = u - mu s (dN/dt)/k_t has
 //          the sign s. With constant N this is "u reaches zero"; when the cap grows
 //          (dN/dt > 0) stick resumes before u = 0, and when it shrinks the spring stays on
 //          the cap a little past the reversal of u. For q > 0 Hertz dashpots g_slip is
-//          multiplied by delta^{1-q}, which removes the delta^{q-1} singularity of dN/dt at
-//          delta = 0 and keeps its sign. g_slip = -d g_stick / dt at a switch, so the two
-//          tests agree: a run never starts with its switch function already past zero.
+//          multiplied by delta^{1-q}, which removes the delta^{q-1} singularity of dN/dt (and
+//          of eta_t') at delta = 0 and keeps its sign. g_slip = -d g_stick / dt at a switch, so
+//          the two tests agree: a run never starts with its switch function already past zero.
+//          With the dashpot the force leaves the cap before u = 0 even at constant N (eta_t |u|
+//          falls with |u|), and while N = 0 the contact stays in slip (g_slip = 1: no force can
+//          stick on a zero cap).
 //   initial regime: S = 0 at touch; the contact starts in slip when the stick trial reaches
 //          the cap faster than the cap grows, |u0| int_0^eps k_t >= mu N(V eps, V) at
 //          eps = 1e-9 t_0 (for matching power laws -- hooke with linear_history, hertz with
 //          mindlin -- the ratio is independent of eps and the test exact: slip iff
-//          k_t |u0| >= mu k_n V, resp. (2/3) k_M |u0| >= mu k_H V).
+//          k_t |u0| >= mu k_n V, resp. (2/3) k_M |u0| >= mu k_H V). The dashpot adds
+//          eta_t(V eps) |u0| to the trial (with hooke's viscous dashpot it dominates both
+//          sides: slip iff xgammat |u0| >= mu V).
 //   the cap vanishing: F_n falls through 0 (a tensile dashpot force near the end of contact,
-//          from where N = 0). In slip the contact then slides freely, F_t = S = 0, and s is
-//          reset to sign(u) (recorded as a switch if it changes): the plastic slip direction of
-//          a vanishing cap no longer constrains it. In stick g_stick = -|S| has already ended
-//          the phase; slip entered with N = 0 takes s = sign(u).
+//          from where N = 0). In slip the contact then slides freely, F_t = 0 (S = 0, or eta_t u
+//          with the dashpot), and s is reset to sign(u) (recorded as a switch if it changes): the
+//          plastic slip direction of a vanishing cap no longer constrains it. In stick g_stick =
+//          -|F_t| has already ended the phase; slip entered with N = 0 takes s = sign(u).
 //   end of contact: delta falls through 0 (`full`).
 //
 // Energy (EnergyBudget): with K = m(v_t^2 + delta_dot^2)/2 + I omega^2/2, U_n the normal spring
 // energy, E_t = S^2/(2 k_t) (0 where k_t = 0 or S = 0),
-//   K + U_n - m g delta + E_t + D_n + D_slip + W_k = K_0,
-// D_n = int c delta_dot^2 dt (normal dashpot); W_k = -int_stick (S^2/2) d(1/k_t)/dt dt
-// (mindlin's stiffness change; 0 for linear_history); D_slip = W_slip - C the plastic slip work,
-// where W_slip = int_slip mu N s u dt is the friction work on the body (mu N |u| while u keeps
-// its sign) and C the change of the cap-held spring energy over the slip phases.
+//   K + U_n - m g delta + E_t + D_n + D_t + D_slip + W_k = K_0,
+// D_n = int c delta_dot^2 dt (normal dashpot); D_t = int eta_t u^2 dt (tangential dashpot, both
+// regimes); W_k = -int_stick (S^2/2) d(1/k_t)/dt dt (mindlin's stiffness change; 0 for
+// linear_history); D_slip = W_slip - C - D_t,slip the plastic slip work, where W_slip =
+// int_slip mu N s u dt is the friction work on the body (mu N |u| while u keeps its sign), C
+// the change of the spring energy over the slip phases and D_t,slip the dashpot's part of D_t
+// in slip. With the dashpot D_slip is not sign-definite: LAMMPS's reset makes the spring hold
+// eta_t u on top of the cap, and the slider's share -S u_p (u_p the plastic slip rate) can be
+// negative while eta_t u opposes S; only D_t + D_slip, the tangential force's dissipation, is
+// the tangential law's loss. (With mindlin and a q = 1/4 dashpot -- hertz viscous -- S ~
+// delta^{1/4} on a vanishing cap and E_t tends to a finite value as delta -> 0, so E_t at the end
+// depends on the side of delta = 0 the root lands: the balance is then not a test.)
 //
 // The rigid limit (rigid_impact.hpp) is met when the contact slides throughout and F_n >= 0
 // throughout: then Delta v_t = -mu (1 + e) V s and Delta omega = mu (1 + e) V s / (kappa R).
@@ -108,6 +127,9 @@ struct ObliqueContactInput {
     double tangential_velocity = 0.0; ///< v_t [m/s] of the centre at touch
     double spin = 0.0;                ///< omega [rad/s] about n x t at touch
     LeverArm lever_arm = LeverArm::fixed;
+    /// xgammat [-], >= 0: the tangential dashpot eta_t = xgammat c(delta), c the normal
+    /// dashpot's coefficient (LAMMPS); 0 is none
+    double tangential_damping = 0.0;
 };
 
 /// One stick/slip switch.
@@ -119,14 +141,15 @@ struct RegimeSwitch {
 
 /// The energy terms of the balance in the header comment, at the end of contact [J].
 struct EnergyBudget {
-    double initial_kinetic = 0.0;       ///< K_0
-    double final_kinetic = 0.0;         ///< K at the end (translation and rotation)
-    double tangential_strain = 0.0;     ///< E_t at the end
-    double normal_dissipation = 0.0;    ///< D_n
-    double slip_work = 0.0;             ///< W_slip = int_slip mu N s u dt
-    double slip_dissipation = 0.0;      ///< D_slip = W_slip - C
-    double stiffness_change_work = 0.0; ///< W_k
-    double imbalance = 0.0;             ///< K_0 - (K + E_t + D_n + D_slip + W_k)
+    double initial_kinetic = 0.0;                ///< K_0
+    double final_kinetic = 0.0;                  ///< K at the end (translation and rotation)
+    double tangential_strain = 0.0;              ///< E_t at the end
+    double normal_dissipation = 0.0;             ///< D_n
+    double tangential_dashpot_dissipation = 0.0; ///< D_t = int eta_t u^2 dt
+    double slip_work = 0.0;                      ///< W_slip = int_slip mu N s u dt
+    double slip_dissipation = 0.0;               ///< D_slip = W_slip - C - D_t,slip
+    double stiffness_change_work = 0.0;          ///< W_k
+    double imbalance = 0.0;                      ///< K_0 - (K + E_t + D_n + D_t + D_slip + W_k)
 };
 
 struct ObliqueContactResult {
