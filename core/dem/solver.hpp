@@ -205,8 +205,13 @@ template <int D, class Model> class Solver {
                                                      c.pair.effective_mass));
             if constexpr (Model::frictional)
                 dt = std::min(
-                    dt, critical_time_step(c.tangential.stiffness, 0.0,
+                    dt, critical_time_step(c.tangential.stiffness, c.tangential.damping_coefficient,
                                            tangential_mass_factor<D>() * c.pair.effective_mass));
+            if constexpr (Model::rolling_type::active)
+                if (c.rolling.stiffness > 0.0)
+                    dt = std::min(dt, critical_time_step(c.rolling.stiffness,
+                                                         c.rolling.damping_coefficient,
+                                                         rolling_inertia(c)));
         }
         return dt;
     }
@@ -482,13 +487,29 @@ template <int D, class Model> class Solver {
         }
         if constexpr (Model::frictional) {
             const double m_t = tangential_mass_factor<D>() * m_c;
+            const double eta_t = c.tangential.damping_coefficient;
             if (options_.stability_guard &&
-                !step_is_stable(c.tangential.stiffness, 0.0, m_t, options_.dt)) {
-                const double stable = critical_time_step(c.tangential.stiffness, 0.0, m_t);
+                !step_is_stable(c.tangential.stiffness, eta_t, m_t, options_.dt)) {
+                const double stable = critical_time_step(c.tangential.stiffness, eta_t, m_t);
                 std::ostringstream msg;
                 msg << "unstable step: dt = " << options_.dt << " s exceeds the stable limit "
                     << stable << " s of the shear spring of contact " << describe(c) << " at step "
                     << step_ << " (shear stiffness " << c.tangential.stiffness << " N/m)";
+                throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
+            }
+        }
+        if constexpr (Model::rolling_type::active) {
+            const double inertia = rolling_inertia(c);
+            if (options_.stability_guard && c.rolling.stiffness > 0.0 &&
+                !step_is_stable(c.rolling.stiffness, c.rolling.damping_coefficient, inertia,
+                                options_.dt)) {
+                const double stable =
+                    critical_time_step(c.rolling.stiffness, c.rolling.damping_coefficient, inertia);
+                std::ostringstream msg;
+                msg << "unstable step: dt = " << options_.dt << " s exceeds the stable limit "
+                    << stable << " s of the rolling spring of contact " << describe(c)
+                    << " at step " << step_ << " (rolling stiffness " << c.rolling.stiffness
+                    << " N m/rad)";
                 throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
             }
         }
@@ -504,6 +525,18 @@ template <int D, class Model> class Solver {
                 << " s)";
             throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
         }
+    }
+
+    /// The inertia the rolling spring's stability check uses: the relative rotation of the
+    /// two bodies about their own centres, 1/(1/I_i + 1/I_j) (a wall or fixed partner
+    /// infinite). Rolling about the contact point has the larger inertia I + m r^2, so this is
+    /// the conservative choice [kg m^2].
+    double rolling_inertia(const contact_type& c) const {
+        const auto& p = scene_.particles;
+        const auto si = std::size_t(c.particle), sj = std::size_t(c.partner);
+        const double i_a = p.fixed[si] ? rigid : p.inertia[si];
+        const double i_b = c.kind == PartnerKind::wall || p.fixed[sj] ? rigid : p.inertia[sj];
+        return effective_mass(i_a, i_b);
     }
 
     /// The ledger at level n (after the kick, so v^n = (v^{n-1/2} + v^{n+1/2})/2 is known):

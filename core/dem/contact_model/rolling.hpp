@@ -16,9 +16,11 @@ namespace demefg::dem::rolling {
 
 /// What a rolling sub-model returns for one contact and step.
 template <int D> struct RollingTorque {
-    Spin<D> torque = zero_spin<D>(); ///< on the particle (the partner takes minus it) [N m]
-    double strain_energy = 0.0;      ///< stored in the rolling spring [J]
-    bool mobilised = false;          ///< the limit mu_r R_r N holds the spring torque
+    Spin<D> torque = zero_spin<D>();  ///< on the particle (the partner takes minus it) [N m]
+    double strain_energy = 0.0;       ///< stored in the rolling spring [J]
+    double stiffness = 0.0;           ///< k_r, for the stability check [N m/rad]
+    double damping_coefficient = 0.0; ///< C_r as applied (0 when mobilised) [N m s/rad]
+    bool mobilised = false;           ///< the limit mu_r R_r N holds the spring torque
 };
 
 /// No rolling resistance (the null object): no history, no torque.
@@ -90,6 +92,7 @@ struct Epsd {
         const double radius = p.rolling_radius;
         const double stiffness =
             2.25 * normal_stiffness * p.friction * p.friction * radius * radius;
+        out.stiffness = stiffness;
         if (!(stiffness > 0.0)) {
             h.spring_torque = zero_spin<D>();
             return out;
@@ -115,6 +118,7 @@ struct Epsd {
         } else {
             const double c = p.damping * 2.0 * std::sqrt(p.reduced_inertia * stiffness);
             out.torque = h.spring_torque - c * rolling_rate;
+            out.damping_coefficient = c;
         }
         out.strain_energy = 0.5 * spin_squared_norm<D>(h.spring_torque) / stiffness;
         return out;
