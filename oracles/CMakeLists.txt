@@ -1,5 +1,6 @@
 # demefg_oracles: independent reference solutions, one folder per topic (common/, contact/,
-# integrators/, asperity/, beam/), linking only Eigen, GSL and SUNDIALS; and
+# integrators/, asperity/, beam/, granular/ -- the dumbbell impact of clumps among them), every
+# .cpp found by the glob below, linking only Eigen, GSL and SUNDIALS; and
 # demefg_exact_geometry: CGAL exact predicates and MPFR constructions for contact detection
 # (exact_geometry/), its own target so that CGAL's compile cost and libraries stay there.
 #

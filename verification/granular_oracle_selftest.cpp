@@ -23,6 +23,7 @@
 
 #include "verification/support/checks.hpp"
 
+#include "oracles/granular/dumbbell_impact.hpp"
 #include "oracles/granular/incline_release.hpp"
 #include "oracles/granular/inertia_factor.hpp"
 #include "oracles/granular/maw_parameters.hpp"
@@ -961,3 +962,85 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Dumbbell impact (oracles/granular/dumbbell_impact.hpp): a tilted, spinning, translating
+// dumbbell of overlapping discs on the plane y = 0. The conservation laws follow from the
+// impulse acting at the contact point along the normal; closed forms hold to round-off (a few
+// operations on O(1) numbers: 1e-14 relative).
+namespace {
+
+Dumbbell tilted_dumbbell() {
+    Dumbbell b;
+    b.mass = 2.3;
+    b.inertia = 0.07;
+    b.disc_radius = 0.1;
+    b.half_distance = 0.06; // overlapping members
+    b.angle = -0.6;         // disc 1 lower
+    b.velocity = Eigen::Vector2d(0.4, -1.1);
+    b.angular_velocity = 2.5;
+    return b;
+}
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(
+    dumbbell_impact_conserves_tangential_momentum_and_angular_momentum_about_the_contact,
+    *boost::unit_test::description(
+        "for any restitution the dumbbell's momentum along the plane and its angular momentum "
+        "about the contact point are unchanged by the impact, the contact point leaves at "
+        "e times its approach speed, and e = 1 conserves the kinetic energy.")) {
+    const Eigen::Vector2d n(0.0, 1.0);
+    for (const double e : {0.0, 0.3, 0.8, 1.0}) {
+        const Dumbbell b = tilted_dumbbell();
+        const DumbbellImpact r = dumbbell_impact(b, n, e);
+        BOOST_TEST(r.touching_disc == 1);
+        BOOST_TEST(r.other_disc_gap > 0.0);
+        BOOST_TEST(r.impulse > 0.0);
+        BOOST_TEST(within(r.velocity.x(), b.velocity.x(), 1e-14));
+        const Eigen::Vector2d from_contact = -r.contact_arm; // X - P
+        const double before =
+            b.inertia * b.angular_velocity + b.mass * cross2(from_contact, b.velocity);
+        const double after =
+            b.inertia * r.angular_velocity + b.mass * cross2(from_contact, r.velocity);
+        BOOST_TEST(within(after, before, 1e-14, 1e-14 * b.mass * b.velocity.norm() * 0.1));
+        const auto point_normal_velocity = [&](const Eigen::Vector2d& v, double w) {
+            return (v + w * Eigen::Vector2d(-r.contact_arm.y(), r.contact_arm.x())).dot(n);
+        };
+        BOOST_TEST(within(point_normal_velocity(r.velocity, r.angular_velocity), e * r.normal_speed,
+                          1e-14, 1e-14 * r.normal_speed));
+        BOOST_TEST(
+            within(point_normal_velocity(b.velocity, b.angular_velocity), -r.normal_speed, 1e-14));
+        const double k0 =
+            dumbbell_kinetic_energy(b.mass, b.inertia, b.velocity, b.angular_velocity);
+        const double k1 =
+            dumbbell_kinetic_energy(b.mass, b.inertia, r.velocity, r.angular_velocity);
+        if (e == 1.0)
+            BOOST_TEST(within(k1, k0, 1e-14));
+        else
+            BOOST_TEST(k1 < k0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(
+    dumbbell_impact_reduces_to_a_disc_when_the_lever_arm_vanishes,
+    *boost::unit_test::description(
+        "with the axis along the normal (or d = 0) the impulse passes through the centre of mass: "
+        "the spin is unchanged and v_n' = -e v_n, J = (1 + e) m v_n, as for a disc; an "
+        "impact with the contact point receding is refused.")) {
+    Dumbbell b = tilted_dumbbell();
+    b.angle = -std::numbers::pi / 2; // disc 1 straight below
+    const double e = 0.6;
+    const DumbbellImpact r = dumbbell_impact(b, Eigen::Vector2d(0.0, 2.0), e);
+    BOOST_TEST(within(r.angular_velocity, b.angular_velocity, 1e-14));
+    BOOST_TEST(within(r.impulse, (1.0 + e) * b.mass * 1.1, 1e-14));
+    BOOST_TEST(within(r.velocity.y(), e * 1.1, 1e-14));
+    BOOST_TEST(within(r.other_disc_gap, 2.0 * b.half_distance, 1e-14));
+    b.velocity.y() = 1.1;
+    b.angular_velocity = 0.0;
+    rejects([&] { dumbbell_impact(b, Eigen::Vector2d(0.0, 1.0), e); },
+            {"approach speed", "(0, inf)"});
+}
