@@ -3,3 +3,7 @@ demefg_add_test(dem_contact_model SOURCES dem_contact_model.cpp LABELS unit LIBS
 demefg_add_test(dem_walls SOURCES dem_walls.cpp LABELS unit LIBS demefg_core)
 demefg_add_test(dem_incline SOURCES dem_incline.cpp LABELS verification LIBS demefg_core demefg_oracles)
 demefg_add_test(dem_rolling_resistance SOURCES dem_rolling_resistance.cpp LABELS verification LIBS demefg_core demefg_oracles)
+# Clumps: mass properties against the oracle, free flight, the dumbbell impact oracle, colliding
+# and resting clumps, bad input (verification).
+demefg_add_test(dem_clump SOURCES dem_clump.cpp LABELS verification
+                LIBS demefg_core demefg_oracles demefg_exact_geometry)

@@ -23,6 +23,11 @@ template <int D> struct Particles {
     std::vector<Spin<D>> angular_velocity; ///< [rad/s]; inside a run omega^{n-1/2}
     std::vector<Spin<D>> torque;           ///< of the last evaluation [N m]
     std::vector<double> inertia;           ///< moment of inertia about the centre [kg m^2]
+    /// The clump a particle is a member of (index into Scene::clumps), -1 for a free particle.
+    /// A member's mass and inertia hold its clump's (what a contact of the member sees: a
+    /// contact of a member is a contact of the clump); the member is moved with its clump,
+    /// never integrated alone (dem/clumps.hpp).
+    std::vector<int> clump;
 
     std::size_t size() const { return position.size(); }
 
@@ -40,6 +45,7 @@ template <int D> struct Particles {
         angular_velocity.push_back(zero_spin<D>());
         torque.push_back(zero_spin<D>());
         inertia.push_back(solid_moment_of_inertia<D>(m, r));
+        clump.push_back(-1);
         return position.size() - 1;
     }
 };

@@ -24,6 +24,17 @@
 // What a scene does not need is skipped: fixed particles are not integrated, fixed-fixed
 // pairs are never tested, spins and torques exist only for models with a tangential or
 // rolling part, and the energy ledger costs nothing when track_energy is off.
+// Clumps (dem/clumps.hpp; 2D): a scene with clumps takes a second instantiation of the step
+// loop, which skips the members in the particle pass and then, per clump, sums the members'
+// contact forces and torques (T = sum (x_k - X) x F_k + T_k), kicks V and omega with the same
+// leapfrog, drifts X and theta, and places the members rigidly (x_k = X + R(theta) b_k,
+// v_k = V + omega x (x_k - X), spin omega). A clump turns whatever the contact model: a
+// frictionless model's normal forces whose lines miss X turn it, so clumps carry their own
+// omega even when the model has no spins (Model::needs_spin false). A scene without clumps
+// runs exactly the loop it ran before (no clump test inside it). Pairs of members of one
+// clump are dropped from the broad phase's list when it is built. The ledger books kinetic,
+// rotational and potential energy per clump, and each contact's powers from the members'
+// velocities at the integer level, v_k^n = V^n + omega^n x (x_k^n - X^n).
 // Contact detection: the broad phase (geometry/broad_phase.hpp) lists the particle pairs within
 // a Verlet skin, and the solver lists the particle-wall pairs within the same skin (by each
 // wall's distance); both lists are rebuilt only when some particle or wall has moved more
@@ -74,7 +85,8 @@ struct SolverOptions {
 
 /// Effective mass of the tangential oscillation of a solid sphere (disc) on a fixed partner,
 /// m_c / (1 + m r^2 / I) = (2/7) m_c (sphere) or (1/3) m_c (disc): the mass the shear spring's
-/// stability check uses.
+/// stability check uses. A contact of a clump member takes the smaller of this and its clump's
+/// Clumps::tangential_factor (the longest lever arm of the clump; Solver::tangential_factor).
 template <int D> constexpr double tangential_mass_factor() {
     return D == 3 ? 2.0 / 7.0 : 1.0 / 3.0;
 }
@@ -101,6 +113,14 @@ template <int D, class Model> class Solver {
         if (!(options.local_damping >= 0.0 && options.local_damping < 1.0))
             throw std::invalid_argument("local_damping = " + std::to_string(options.local_damping) +
                                         ": outside [0, 1)");
+        has_clumps_ = !scene.clumps.empty();
+        if (has_clumps_ && body_damped()) {
+            std::ostringstream s;
+            s << "global_damping = " << options.global_damping
+              << ", local_damping = " << options.local_damping
+              << ": body damping of clumps is not supported yet (allowed with clumps: 0)";
+            throw std::invalid_argument(s.str());
+        }
         validate_materials();
         const auto& radii = scene.particles.radius;
         const double r_min = radii.empty() ? 0.0 : *std::min_element(radii.begin(), radii.end());
@@ -122,53 +142,15 @@ template <int D, class Model> class Solver {
                 if constexpr (Model::needs_spin)
                     p.angular_velocity[i] -= 0.5 * options_.dt * p.torque[i] / p.inertia[i];
             }
+        if (has_clumps_) start_clumps();
     }
 
     /// One step: forces at x^n, kick, energy at level n, drift to x^{n+1}.
     void step() {
-        compute_forces();
-        apply_body_damping();
-        auto& p = scene_.particles;
-        const double dt = options_.dt;
-        const bool damped = body_damped();
-        double kinetic = 0.0, rotational = 0.0, potential = 0.0, body_work = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (p.fixed[i]) continue;
-            const Vec<D> v_old = p.velocity[i];
-            p.velocity[i] += dt * (p.force[i] / p.mass[i] + scene_.gravity);
-            double power = 0.0; // what the body damping takes at level n [W]
-            if (options_.track_energy) {
-                const Vec<D> v_mid = 0.5 * (v_old + p.velocity[i]);
-                kinetic += 0.5 * p.mass[i] * v_mid.squaredNorm();
-                potential -= p.mass[i] * scene_.gravity.dot(p.position[i]);
-                if (damped) power -= body_damping_[i].dot(v_mid);
-            }
-            if constexpr (Model::needs_spin) {
-                const Spin<D> w_old = p.angular_velocity[i];
-                p.angular_velocity[i] += dt * p.torque[i] / p.inertia[i];
-                if (options_.track_energy) {
-                    const Spin<D> w_mid = 0.5 * (w_old + p.angular_velocity[i]);
-                    rotational += 0.5 * p.inertia[i] * spin_squared_norm<D>(w_mid);
-                    if (damped) power -= spin_dot<D>(body_damping_torque_[i], w_mid);
-                }
-            }
-            if (damped && options_.track_energy) {
-                if (step_ > 0) body_work += 0.5 * dt * (body_power_[i] + power);
-                body_power_[i] = power;
-            }
-        }
-        ledger_.body_damping += body_work;
-        if (options_.track_energy) update_ledger(kinetic, rotational, potential);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (p.fixed[i]) continue;
-            p.position[i] += dt * p.velocity[i];
-            if (!std::isfinite(p.position[i].squaredNorm()))
-                throw InstabilityError("non-finite position of particle " + std::to_string(i) +
-                                           " at step " + std::to_string(step_) + stable_step_note(),
-                                       step_, long(i), -1, largest_stable_step());
-        }
-        ++step_;
-        move_walls();
+        if (has_clumps_)
+            advance<true>();
+        else
+            advance<false>();
     }
 
     long step_count() const { return step_; }
@@ -204,14 +186,197 @@ template <int D, class Model> class Solver {
                                                      c.force.damping_coefficient,
                                                      c.pair.effective_mass));
             if constexpr (Model::frictional)
-                dt = std::min(
-                    dt, critical_time_step(c.tangential.stiffness, 0.0,
-                                           tangential_mass_factor<D>() * c.pair.effective_mass));
+                dt = std::min(dt, critical_time_step(c.tangential.stiffness, 0.0,
+                                                     tangential_factor(c) * c.pair.effective_mass));
         }
         return dt;
     }
 
   private:
+    /// The step of step(), compiled twice: without clumps (the loop a scene without clumps
+    /// always ran) and with them (members skipped in the particle pass, moved by their clump).
+    template <bool with_clumps> void advance() {
+        compute_forces();
+        apply_body_damping();
+        auto& p = scene_.particles;
+        const double dt = options_.dt;
+        const bool damped = body_damped();
+        double kinetic = 0.0, rotational = 0.0, potential = 0.0, body_work = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.fixed[i]) continue;
+            if constexpr (with_clumps)
+                if (p.clump[i] >= 0) continue;
+            const Vec<D> v_old = p.velocity[i];
+            p.velocity[i] += dt * (p.force[i] / p.mass[i] + scene_.gravity);
+            double power = 0.0; // what the body damping takes at level n [W]
+            if (options_.track_energy) {
+                const Vec<D> v_mid = 0.5 * (v_old + p.velocity[i]);
+                kinetic += 0.5 * p.mass[i] * v_mid.squaredNorm();
+                potential -= p.mass[i] * scene_.gravity.dot(p.position[i]);
+                if (damped) power -= body_damping_[i].dot(v_mid);
+            }
+            if constexpr (Model::needs_spin) {
+                const Spin<D> w_old = p.angular_velocity[i];
+                p.angular_velocity[i] += dt * p.torque[i] / p.inertia[i];
+                if (options_.track_energy) {
+                    const Spin<D> w_mid = 0.5 * (w_old + p.angular_velocity[i]);
+                    rotational += 0.5 * p.inertia[i] * spin_squared_norm<D>(w_mid);
+                    if (damped) power -= spin_dot<D>(body_damping_torque_[i], w_mid);
+                }
+            }
+            if (damped && options_.track_energy) {
+                if (step_ > 0) body_work += 0.5 * dt * (body_power_[i] + power);
+                body_power_[i] = power;
+            }
+        }
+        ledger_.body_damping += body_work;
+        if constexpr (with_clumps) kick_clumps(kinetic, rotational, potential);
+        if (options_.track_energy) update_ledger(kinetic, rotational, potential);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.fixed[i]) continue;
+            if constexpr (with_clumps)
+                if (p.clump[i] >= 0) continue;
+            p.position[i] += dt * p.velocity[i];
+            if (!std::isfinite(p.position[i].squaredNorm()))
+                throw InstabilityError("non-finite position of particle " + std::to_string(i) +
+                                           " at step " + std::to_string(step_) + stable_step_note(),
+                                       step_, long(i), -1, largest_stable_step());
+        }
+        if constexpr (with_clumps) drift_clumps();
+        ++step_;
+        move_walls();
+    }
+
+    /// Sum the members' contact forces and torques onto each clump (at level n): F = sum F_k,
+    /// T = sum (x_k - X) x F_k + T_k (T_k only for models with spin; a normal force acts along
+    /// the line through the member's centre, so its moment about the member is 0).
+    void gather_clump_loads() {
+        if constexpr (D == 2) {
+            auto& c = scene_.clumps;
+            const auto& p = scene_.particles;
+            for (std::size_t b = 0; b < c.size(); ++b) {
+                Vec<D> f = Vec<D>::Zero();
+                double t = 0.0;
+                const std::size_t first = std::size_t(c.first[b]);
+                const std::size_t last = first + std::size_t(c.count[b]);
+                for (std::size_t k = first; k < last; ++k) {
+                    f += p.force[k];
+                    t += moment_of<D>(Vec<D>(p.position[k] - c.position[b]), p.force[k]);
+                    if constexpr (Model::needs_spin) t += p.torque[k];
+                }
+                c.force[b] = f;
+                c.torque[b] = t;
+            }
+        }
+    }
+
+    /// Members at their clump's pose, moving with it: x_k = X + R(theta) b_k,
+    /// v_k = V + omega x R(theta) b_k, spin omega.
+    void place_members() {
+        if constexpr (D == 2) {
+            const auto& c = scene_.clumps;
+            auto& p = scene_.particles;
+            for (std::size_t b = 0; b < c.size(); ++b) {
+                const std::size_t first = std::size_t(c.first[b]);
+                const std::size_t offsets = std::size_t(c.offset_begin[b]);
+                const double cos_t = std::cos(c.angle[b]), sin_t = std::sin(c.angle[b]);
+                for (int m = 0; m < c.count[b]; ++m) {
+                    const Vec<2>& body = c.offset[offsets + std::size_t(m)];
+                    const Vec<2> r(cos_t * body.x() - sin_t * body.y(),
+                                   sin_t * body.x() + cos_t * body.y());
+                    const std::size_t k = first + std::size_t(m);
+                    p.position[k] = c.position[b] + r;
+                    p.velocity[k] = c.velocity[b] + spin_cross<D>(c.angular_velocity[b], r);
+                    p.angular_velocity[k] = c.angular_velocity[b];
+                }
+            }
+        }
+    }
+
+    /// The constructor's half-step shift of the clumps, V^{-1/2} = V(0) - dt/2 (F/M + g),
+    /// omega^{-1/2} = omega(0) - dt/2 T/I, with the members' loads at t = 0.
+    void start_clumps() {
+        if constexpr (D == 2) {
+            gather_clump_loads();
+            auto& c = scene_.clumps;
+            const double h = 0.5 * options_.dt;
+            for (std::size_t b = 0; b < c.size(); ++b) {
+                c.velocity[b] -= h * (c.force[b] / c.mass[b] + scene_.gravity);
+                c.angular_velocity[b] -= h * c.torque[b] / c.inertia[b];
+            }
+            place_members();
+        }
+    }
+
+    /// The clumps' kick to V^{n+1/2}, omega^{n+1/2}; with track_energy their energies at level
+    /// n (added to the particles') and the members' velocities and spins at level n, for the
+    /// contacts' powers.
+    void kick_clumps(double& kinetic, double& rotational, double& potential) {
+        if constexpr (D == 2) {
+            gather_clump_loads();
+            auto& c = scene_.clumps;
+            const auto& p = scene_.particles;
+            const double dt = options_.dt;
+            if (options_.track_energy) {
+                level_velocity_.resize(p.size());
+                level_spin_.resize(p.size());
+            }
+            for (std::size_t b = 0; b < c.size(); ++b) {
+                const Vec<D> v_old = c.velocity[b];
+                const double w_old = c.angular_velocity[b];
+                c.velocity[b] += dt * (c.force[b] / c.mass[b] + scene_.gravity);
+                c.angular_velocity[b] += dt * c.torque[b] / c.inertia[b];
+                if (!options_.track_energy) continue;
+                const Vec<D> v_mid = 0.5 * (v_old + c.velocity[b]);
+                const double w_mid = 0.5 * (w_old + c.angular_velocity[b]);
+                kinetic += 0.5 * c.mass[b] * v_mid.squaredNorm();
+                rotational += 0.5 * c.inertia[b] * w_mid * w_mid;
+                potential -= c.mass[b] * scene_.gravity.dot(c.position[b]);
+                const std::size_t first = std::size_t(c.first[b]);
+                for (std::size_t k = first; k < first + std::size_t(c.count[b]); ++k) {
+                    level_velocity_[k] =
+                        v_mid + spin_cross<D>(w_mid, Vec<D>(p.position[k] - c.position[b]));
+                    level_spin_[k] = w_mid;
+                }
+            }
+        }
+    }
+
+    /// The clumps' drift to X^{n+1}, theta^{n+1}, and their members placed there.
+    void drift_clumps() {
+        if constexpr (D == 2) {
+            auto& c = scene_.clumps;
+            const double dt = options_.dt;
+            for (std::size_t b = 0; b < c.size(); ++b) {
+                c.position[b] += dt * c.velocity[b];
+                c.angle[b] += dt * c.angular_velocity[b];
+                if (!std::isfinite(c.position[b].squaredNorm() + c.angle[b]))
+                    throw InstabilityError("non-finite position of clump " + std::to_string(b) +
+                                               " at step " + std::to_string(step_) +
+                                               stable_step_note(),
+                                           step_, long(c.first[b]), -1, largest_stable_step());
+            }
+            place_members();
+        }
+    }
+
+    /// The tangential mass factor of a contact's stability check: the solid body's, or for a
+    /// contact of a clump member the smaller of it and the clumps' (Clumps::tangential_factor:
+    /// with each side's factor f_i a lower bound of its tangential mass over its mass, the
+    /// smallest f times m_c bounds the pair's 1/(1/(f_1 m_1) + 1/(f_2 m_2)) from below).
+    double tangential_factor(const contact_type& c) const {
+        double f = tangential_mass_factor<D>();
+        if (!has_clumps_) return f;
+        const auto& p = scene_.particles;
+        const int a = p.clump[std::size_t(c.particle)];
+        if (a >= 0) f = std::min(f, scene_.clumps.tangential_factor[std::size_t(a)]);
+        if (c.kind == PartnerKind::particle) {
+            const int b = p.clump[std::size_t(c.partner)];
+            if (b >= 0) f = std::min(f, scene_.clumps.tangential_factor[std::size_t(b)]);
+        }
+        return f;
+    }
+
     /// Every particle and wall names a material that exists, and the model accepts every
     /// pair of materials that can meet (throws MaterialError naming the sub-model, the
     /// parameter and the two materials). Radii and masses do not enter the checks.
@@ -309,6 +474,13 @@ template <int D, class Model> class Solver {
         }
         if (!rebuild) return;
         broad_.build(p.position, p.radius, p.fixed);
+        if (has_clumps_) { // members of one clump never touch each other
+            clump_pairs_.clear();
+            for (const auto& pair : broad_.pairs()) {
+                const int a = p.clump[std::size_t(pair.i)];
+                if (a < 0 || a != p.clump[std::size_t(pair.j)]) clump_pairs_.push_back(pair);
+            }
+        }
         reference_ = p.position; // same size after the first build: no allocation
         build_wall_pairs();
         std::fill(wall_travel_.begin(), wall_travel_.end(), 0.0);
@@ -344,7 +516,7 @@ template <int D, class Model> class Solver {
         ended_.clear();
         cursor_ = 0;
         const std::size_t n = p.size();
-        const auto& pairs = broad_.pairs();
+        const auto& pairs = has_clumps_ ? clump_pairs_ : broad_.pairs();
         std::size_t k = 0, kw = 0;
         for (std::size_t i = 0; i < n; ++i) {
             // The listed walls of i, in wall order; each wall's features in its own order.
@@ -481,7 +653,7 @@ template <int D, class Model> class Solver {
             throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
         }
         if constexpr (Model::frictional) {
-            const double m_t = tangential_mass_factor<D>() * m_c;
+            const double m_t = tangential_factor(c) * m_c;
             if (options_.stability_guard &&
                 !step_is_stable(c.tangential.stiffness, 0.0, m_t, options_.dt)) {
                 const double stable = critical_time_step(c.tangential.stiffness, 0.0, m_t);
@@ -615,6 +787,7 @@ template <int D, class Model> class Solver {
     Spin<D> mid_spin(std::size_t i) const {
         const auto& p = scene_.particles;
         if (p.fixed[i]) return p.angular_velocity[i];
+        if (has_clumps_ && p.clump[i] >= 0) return level_spin_[i];
         return p.angular_velocity[i] - 0.5 * options_.dt * p.torque[i] / p.inertia[i];
     }
 
@@ -622,6 +795,7 @@ template <int D, class Model> class Solver {
     Vec<D> mid_velocity(std::size_t i) const {
         const auto& p = scene_.particles;
         if (p.fixed[i]) return p.velocity[i];
+        if (has_clumps_ && p.clump[i] >= 0) return level_velocity_[i];
         return p.velocity[i] - 0.5 * options_.dt * (p.force[i] / p.mass[i] + scene_.gravity);
     }
 
@@ -667,6 +841,10 @@ template <int D, class Model> class Solver {
     std::vector<Spin<D>> body_damping_torque_; ///< its torque (local damping) [N m]
     std::vector<double> body_power_;           ///< its power at the last level [W]
     long step_ = 0;
+    bool has_clumps_ = false;
+    std::vector<geometry::CandidatePair> clump_pairs_; ///< the pair list less same-clump pairs
+    std::vector<Vec<D>> level_velocity_; ///< members' v^n (clumps, track_energy) [m/s]
+    std::vector<Spin<D>> level_spin_;    ///< members' omega^n [rad/s]
 };
 
 } // namespace demefg::dem
