@@ -483,8 +483,9 @@ BOOST_AUTO_TEST_CASE(
     *boost::unit_test::description(
         "the solver refuses, before the first step, a scene whose materials leave a parameter "
         "the model reads unset or out of range (two rigid bodies for hooke, a negative friction, "
-        "a negative damping ratio, a material index that does not exist), naming the sub-model, "
-        "the parameter and the value.")) {
+        "a negative damping ratio, a material index that does not exist), naming the sub-model "
+        "or the material, the parameter and the value; a negative value on one material is "
+        "refused even where the pair's mean would be in range.")) {
     using M = ContactModel<normal::Hooke, damping::Viscous, tangential::LinearHistory>;
     auto scene_with = [](Material m) {
         Scene<2> s;
@@ -514,15 +515,31 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(message(no_stiffness).find("hooke: normal_stiffness = inf") != std::string::npos);
     Material negative_friction = good;
     negative_friction.friction = -0.1;
-    BOOST_TEST(message(negative_friction).find("linear_history: friction = -0.1") !=
+    BOOST_TEST(message(negative_friction).find("material 0: friction = -0.1 is outside [0, inf)") !=
                std::string::npos);
     Material negative_damping = good;
     negative_damping.damping_ratio = -0.2;
-    BOOST_TEST(message(negative_damping).find("viscous: damping_ratio = -0.2") !=
+    BOOST_TEST(message(negative_damping).find("material 0: damping_ratio = -0.2") !=
                std::string::npos);
     auto s = scene_with(good);
     s.particles.material[1] = 3;
     BOOST_CHECK_THROW((Solver<2, M>(s, M{}, o)), std::invalid_argument);
+    // A negative value is refused on its own material, before the mean of the pair (here
+    // (-0.1 + 0.3)/2 = 0.1, a valid ratio) could hide it.
+    auto mixed = scene_with(good);
+    Material positive = good;
+    positive.damping_ratio = 0.3;
+    negative_damping.damping_ratio = -0.1;
+    mixed.materials = {positive, negative_damping};
+    mixed.particles.material[1] = 1;
+    std::string mixed_message;
+    try {
+        Solver<2, M> solver(mixed, M{}, o);
+    } catch (const std::invalid_argument& e) {
+        mixed_message = e.what();
+    }
+    BOOST_TEST(mixed_message.find("material 1: damping_ratio = -0.1 is outside [0, inf)") !=
+               std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(

@@ -281,8 +281,10 @@ InclineMeasurement run(const InclineSetup& s, const Model& model, Table* history
         s.gravity * (std::sin(s.incline_angle) * along - std::cos(s.incline_angle) * up);
     dem::Material body, plane; // the plane rigid: the contact takes the body's constants
     body.normal_stiffness = s.normal_stiffness;
-    body.shear_modulus = s.shear_modulus;
-    body.poisson_ratio = s.poisson_ratio;
+    if (s.normal == "hertz") {
+        body.shear_modulus = s.shear_modulus;
+        body.poisson_ratio = s.poisson_ratio;
+    }
     body.shear_stiffness = s.shear_stiffness;
     body.friction = plane.friction = s.friction;
     body.rolling_friction = plane.rolling_friction = s.rolling_friction;

@@ -96,6 +96,36 @@ inline std::string material_value_text(double v) {
     return text;
 }
 
+/// Refuse a material whose own values are out of range, before any mixing can hide one (the
+/// mean of -0.1 and 0.3 is a valid damping ratio): stiffnesses and G in (0, inf] (inf:
+/// rigid), nu in (-1, 0.5], every coefficient and ratio in [0, inf). `which` names the
+/// material in the message ("material 2").
+inline void validate_material(const Material& m, const std::string& which) {
+    auto refuse = [&](const char* parameter, double value, const char* range) {
+        throw MaterialError(which + ": " + parameter + " = " + material_value_text(value) +
+                            " is outside " + range);
+    };
+    auto positive_or_rigid = [&](const char* parameter, double value) {
+        if (!(value > 0.0)) refuse(parameter, value, "(0, inf] (inf: rigid)");
+    };
+    auto non_negative = [&](const char* parameter, double value) {
+        if (!(value >= 0.0) || std::isinf(value)) refuse(parameter, value, "[0, inf)");
+    };
+    positive_or_rigid("normal_stiffness", m.normal_stiffness);
+    positive_or_rigid("shear_stiffness", m.shear_stiffness);
+    positive_or_rigid("shear_modulus", m.shear_modulus);
+    if (!(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5))
+        refuse("poisson_ratio", m.poisson_ratio, "(-1, 0.5]");
+    non_negative("friction", m.friction);
+    non_negative("tangential_damping", m.tangential_damping);
+    non_negative("rolling_friction", m.rolling_friction);
+    non_negative("rolling_damping", m.rolling_damping);
+    non_negative("damping_ratio", m.damping_ratio);
+    non_negative("stiffness_damping", m.stiffness_damping);
+    non_negative("mass_velocity_damping", m.mass_velocity_damping);
+    non_negative("velocity_damping", m.velocity_damping);
+}
+
 /// Refuse a pair parameter outside (lower, inf) (or [lower, inf) when `closed`).
 inline void require_pair_parameter(const char* model, const char* parameter, double value,
                                    double lower, bool closed) {

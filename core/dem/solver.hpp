@@ -406,6 +406,10 @@ template <int D, class Model> class Solver {
             walls[std::size_t(scene_.walls[w]->material)] = 1;
         }
         for (int a = 0; a < count; ++a)
+            if (used[std::size_t(a)] || walls[std::size_t(a)])
+                validate_material(scene_.materials[std::size_t(a)],
+                                  "material " + std::to_string(a));
+        for (int a = 0; a < count; ++a)
             for (int b = 0; b < count; ++b) {
                 if (!used[std::size_t(a)] || !(used[std::size_t(b)] || walls[std::size_t(b)]))
                     continue;
