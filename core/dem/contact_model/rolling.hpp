@@ -49,6 +49,11 @@ template <int D> Spin<D> rolling_part(const Spin<D>& spin, const Vec<D>& normal)
 /// R_2^2)) (I + m R^2 against a wall or a fixed partner). mu_r is the smaller rolling_friction,
 /// eta_r the mean rolling_damping of the two materials. LAMMPS's `sds` differs: its spring
 /// stiffness is an input, not 2.25 k_n mu_r^2 R_r^2, and its dashpot stays on under the cap.
+/// PFC's rolling-resistance linear model (rrlinear) has the same limit mu_r R_r F_n but takes
+/// k_r = k_s R_r^2 from the shear stiffness and has no rolling dashpot; it is not compiled in.
+/// The dashpot acts at the full relative rolling rate while the spring builds up after a
+/// contact opens, uncapped, so a body that meets a plane while rolling fast gets an angular
+/// jolt C_r theta_m (theta_m = M_m/k_r); the study incline.regimes measures its effect.
 /// The torque's definition of mu_r is Ai et al.'s; thesis §4.2.3's f_r is not tied to one
 /// (oracles/granular/rolling_resistance.hpp discusses it).
 struct Epsd {
