@@ -110,3 +110,6 @@ demefg_study(nine_disc.perturbed
 demefg_study(dem.oblique_impact
   "frictional oblique impacts (hooke + linear_history, spin) against the contact ODE: dt orders"
   LABELS verification)
+demefg_study(dem.pour_energy
+  "frictional pour of 2,000 discs and 2,000 spheres in a box: energy-ledger balance error against dt (second order), bit-for-bit reruns"
+  LABELS verification)
