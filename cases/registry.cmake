@@ -18,6 +18,8 @@ demefg_case(incline
   "sphere or disc on a plane with friction: rolls or slides down an incline, rolls to rest under rolling resistance (thesis §2.2, §4.2.3)")
 demefg_case(nine-disc
   "Cundall & Strack's nine discs between rigid walls moving inward: force at contact C per cycle (thesis §6.4.2, Fig. 6-13)")
+demefg_case(impact-benchmark
+  "Chung & Ooi's (2011) benchmark impacts 1-8 for DEM codes: Hertz-Mindlin spheres on a plane and on each other, against the contact ODE and the rigid-body map")
 demefg_case(cantilever-efg
   "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark free vibration (thesis §6.2-6.3)")
 
@@ -104,6 +106,11 @@ demefg_study(nine_disc.rigid_walls
   LABELS verification)
 demefg_study(nine_disc.perturbed
   "nine discs with radii +-5 % and friction: the end state against the contact spring network's equilibrium"
+  LABELS verification)
+
+# Chung & Ooi's (2011) benchmark tests for DEM codes: cases/impact_benchmark/
+demefg_study(impact_benchmark.normal
+  "tests 1-3: normal impacts (two spheres, sphere on a plane, restitution swept) against Hertz's impact theory and the contact ODE: dt orders"
   LABELS verification)
 
 # DEM kernel studies that are not thesis experiments, or not yet cases: cases/kernel/dem/
