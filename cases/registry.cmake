@@ -112,6 +112,9 @@ demefg_study(nine_disc.perturbed
 demefg_study(impact_benchmark.normal
   "tests 1-3: normal impacts (two spheres, sphere on a plane, restitution swept) against Hertz's impact theory and the contact ODE: dt orders"
   LABELS verification)
+demefg_study(impact_benchmark.oblique
+  "tests 4-6: oblique impacts on a plane (incident angle, tangential speed, incident spin swept) against the oblique contact ODE and the rigid-body map: dt orders and the paper's curves"
+  LABELS verification)
 demefg_study(impact_benchmark.pairs
   "tests 7-8: two spheres (identical with incident spins; a spinning sphere on a larger one) against the reduced one-body contact ODE (m*, kappa*) and the rigid-body pair map"
   LABELS verification)
