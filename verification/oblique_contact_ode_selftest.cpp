@@ -315,6 +315,40 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(std::abs(b.restitution_coefficient - a.restitution_coefficient) <= 1e-9);
 }
 
+BOOST_AUTO_TEST_CASE(
+    a_contact_that_starts_in_stick_does_not_slide_throughout,
+    *boost::unit_test::description(
+        "Chung & Ooi's test 5 sphere (steel, R = 10 um, V = 5 m/s, mu = 0.3, hertz + mindlin, no "
+        "dashpot) at u0/V = tan 15 and tan 20 deg, below the slip threshold (2/3) k_M u0 < mu "
+        "k_H V: it starts in stick, and its tangential impulse stays below the cap mu int N dt "
+        "(round-off at touch, where g_stick = 0, must not switch it to a slip that never ends)")) {
+    const double radius = 1e-5, young = 2.08e11, nu = 0.3, speed = 5.0;
+    const double mass = 7850.0 * 4.0 / 3.0 * pi * radius * radius * radius;
+    const double shear = young / (2.0 * (1.0 + nu));
+    ObliqueContactInput input;
+    input.normal.spring = OdeSpring::hertz;
+    input.normal.stiffness = 4.0 / 3.0 * young / (1.0 - nu * nu) * std::sqrt(radius);
+    input.normal.dashpot = OdeDashpot::none;
+    input.normal.mass = mass;
+    input.normal.impact_speed = speed;
+    input.normal.relative_tolerance = 1e-11;
+    input.tangential = TangentialSpring::mindlin;
+    input.tangential_stiffness = mindlin_stiffness_coefficient(shear / (2.0 - nu), radius);
+    input.friction = 0.3;
+    input.radius = radius;
+    input.inertia_factor = inertia_factor(ParticleShape::solid_sphere);
+    input.lever_arm = LeverArm::mid_overlap;
+    for (double degrees : {15.0, 20.0}) {
+        input.tangential_velocity = speed * std::tan(degrees * pi / 180.0);
+        const ObliqueContactResult r = solve_oblique_contact_ode(input);
+        const double cap = input.friction * r.normal_impulse;
+        BOOST_TEST_MESSAGE(degrees << " deg: |J_t| / (mu J_n) = "
+                                   << std::abs(r.tangential_impulse) / cap);
+        BOOST_TEST((r.initial_regime == ContactRegime::stick));
+        BOOST_TEST(std::abs(r.tangential_impulse) < (1.0 - 1e-3) * cap);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(the_contact_starts_in_slip_when_the_spring_outruns_the_cap,
                      *boost::unit_test::description(
                          "hooke with linear_history and no dashpot starts in slip iff "

@@ -455,10 +455,11 @@ ObliqueContactResult solve_oblique_contact_ode(const ObliqueContactInput& input)
     double time = 0.0;
     long steps = 0;
     double cap_energy_change = 0.0; // C
+    std::size_t rejected_switches = 0;
     while (true) {
         const PhaseEnd end = integrate_phase(model, time, y, steps, input, atol, scales);
         if (end == PhaseEnd::contact_end) break;
-        if (switches.size() == max_regime_switches) {
+        if (switches.size() + rejected_switches >= max_regime_switches) {
             throw std::runtime_error(
                 "solve_oblique_contact_ode: more than " + std::to_string(max_regime_switches) +
                 " stick/slip switches (chattering) by t = " + format_number(time) + " s");
@@ -470,7 +471,20 @@ ObliqueContactResult solve_oblique_contact_ode(const ObliqueContactInput& input)
             if (direction == model.slip_direction) continue;
             model.slip_direction = direction;
         } else {
+            const double energy_before = cap_energy_change;
+            const ContactRegime regime_before = model.regime;
             switch_regime(model, y, cap_energy_change);
+            // A genuine stick -> slip switch has g_slip = -d g_stick/dt > 0. Where g_stick
+            // starts at 0 -- at touch (N = S = 0) and just after a slip -> stick switch (S on
+            // the cap) -- round-off can report a root at the run's first point although the
+            // stick law keeps the force inside the cap; slip would then start with g_slip < 0
+            // and never end. Such a root is rejected: the contact stays in stick.
+            if (regime_before == ContactRegime::stick && model.switch_function(y.data()) <= 0.0) {
+                model.regime = ContactRegime::stick;
+                cap_energy_change = energy_before;
+                ++rejected_switches;
+                continue;
+            }
         }
         const bool slip = model.regime == ContactRegime::slip;
         switches.push_back({time, model.regime, slip ? model.slip_direction : 0.0});

@@ -56,6 +56,9 @@
 //          multiplied by delta^{1-q}, which removes the delta^{q-1} singularity of dN/dt (and
 //          of eta_t') at delta = 0 and keeps its sign. g_slip = -d g_stick / dt at a switch, so
 //          the two tests agree: a run never starts with its switch function already past zero.
+//          Where g_stick starts at 0 (at touch, and after a slip -> stick switch) round-off can
+//          report a stick -> slip root at once; a switch into slip with g_slip <= 0 is rejected
+//          (the contact stays in stick).
 //          With the dashpot the force leaves the cap before u = 0 even at constant N (eta_t |u|
 //          falls with |u|), and while N = 0 the contact stays in slip (g_slip = 1: no force can
 //          stick on a zero cap).
