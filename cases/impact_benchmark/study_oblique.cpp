@@ -108,8 +108,7 @@ Study impact_benchmark_oblique(const StudyOptions& options) {
         int test;
         double angle;
     };
-    // (test 5 at 30 deg: at 15 and 20 deg the ODE contradicts itself, see the curve check)
-    const Point points[] = {{4, 10}, {4, 60}, {5, 30}, {5, 70}, {6, 30}, {6, 80}};
+    const Point points[] = {{4, 10}, {4, 60}, {5, 20}, {5, 70}, {6, 30}, {6, 80}};
     std::ostringstream notes;
     for (const Point& c : points) {
         const ImpactBenchmarkSetup base = impact_benchmark_setup(oblique(c.test, c.angle, 200));
