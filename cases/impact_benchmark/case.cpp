@@ -80,7 +80,7 @@
 //   inside steps: first order in dt = T_c / steps_per_contact, T_c Hertz's elastic contact
 //   duration; the viscous dashpot on the lagged velocity is first order too. Contact duration
 //   by linear interpolation of the overlap's zero crossings.
-// Labels: verification (studies impact_benchmark.normal, impact_benchmark.oblique).
+// Labels: verification (studies impact_benchmark.normal, .oblique, .pairs).
 // Sample runs:
 //   demefg run impact-benchmark --set test=2
 //   demefg oracle impact-benchmark --set test=4 --set incident_angle=30
