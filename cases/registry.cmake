@@ -110,3 +110,6 @@ demefg_study(nine_disc.perturbed
 demefg_study(dem.oblique_impact
   "frictional oblique impacts (hooke + linear_history, spin) against the contact ODE: dt orders"
   LABELS verification)
+demefg_study(dem.clump_mass
+  "clump mass properties (area, centroid, polar moment of the union of discs) against the exact oracle, overlaps 0-90 %"
+  LABELS verification)

@@ -1,8 +1,8 @@
 // Verification of 2D clumps in the DEM kernel (dem/clumps.hpp, dem/clump_mass.hpp): rigid
 // bodies of overlapping member discs.
-//  - mass properties of the union against the oracle's (oracles/exact_geometry/clump_area.hpp),
-//    two to seven members, overlaps 0 % (touching) to 90 %, overlap of two members defined as
-//    1 - (centre distance)/(r1 + r2);
+//  - add_clump's bookkeeping: the clump's mass and inertia are density x thickness x the
+//    union's (the mass properties against the exact union are the study dem.clump_mass,
+//    cases/kernel/dem/study_clump_mass.cpp);
 //  - free flight: momentum, angular momentum and energy kept to round-off, members rigid;
 //  - a dumbbell dropped on a frictionless plane against the impulse oracle
 //    (oracles/granular/dumbbell_impact.hpp), converging as k^{-1/2};
@@ -15,6 +15,7 @@
 
 #include "verification/support/checks.hpp"
 
+#include "cases/kernel/dem/clump_layouts.hpp"
 #include "dem/clump_mass.hpp"
 #include "dem/contact_model/contact_model.hpp"
 #include "dem/solver.hpp"
@@ -25,11 +26,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
 using namespace demefg;
+using cases::clump_chain;
+using cases::clump_to_oracle;
 using verification::rejects;
 using verification::within;
 
@@ -38,45 +40,6 @@ namespace {
 using Frictionless = dem::ContactModel<dem::normal::Hooke, dem::damping::Viscous>;
 constexpr double u = 0x1p-53; // unit round-off
 constexpr double pi = std::numbers::pi;
-
-std::vector<oracle::exact::ClumpDisc> to_oracle(const std::vector<dem::ClumpMember>& members) {
-    std::vector<oracle::exact::ClumpDisc> out;
-    for (const auto& m : members)
-        out.push_back({Eigen::Vector2d(m.centre.x(), m.centre.y()), m.radius});
-    return out;
-}
-
-/// Two members of radii r1, r2 with overlap o = 1 - d/(r1 + r2), the pair's axis at `angle`.
-std::vector<dem::ClumpMember> pair_with_overlap(double r1, double r2, double overlap, double angle,
-                                                const Vec<2>& at) {
-    const double d = (1.0 - overlap) * (r1 + r2);
-    return {{at, r1}, {at + d * Vec<2>(std::cos(angle), std::sin(angle)), r2}};
-}
-
-/// A chain: each member overlaps the previous by `overlap`, turning by `turn` at each link.
-std::vector<dem::ClumpMember> chain(const std::vector<double>& radii, double overlap, double turn,
-                                    const Vec<2>& at) {
-    std::vector<dem::ClumpMember> m{{at, radii[0]}};
-    double direction = 0.3;
-    for (std::size_t k = 1; k < radii.size(); ++k) {
-        const double d = (1.0 - overlap) * (radii[k - 1] + radii[k]);
-        m.push_back(
-            {m.back().centre + d * Vec<2>(std::cos(direction), std::sin(direction)), radii[k]});
-        direction += turn;
-    }
-    return m;
-}
-
-/// A ring of n equal discs around a centre, neighbours overlapping by `overlap` (a hole in the
-/// middle while the ring's discs do not reach the centre).
-std::vector<dem::ClumpMember> ring(int n, double r, double overlap, const Vec<2>& at) {
-    const double d = (1.0 - overlap) * 2.0 * r;    // neighbour centre distance
-    const double R = d / (2.0 * std::sin(pi / n)); // ring radius
-    std::vector<dem::ClumpMember> m;
-    for (int k = 0; k < n; ++k)
-        m.push_back({at + R * Vec<2>(std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)), r});
-    return m;
-}
 
 /// Least-squares slope of log y against log x.
 double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
@@ -101,76 +64,6 @@ dem::Material elastic(double k, double zeta) {
 
 } // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Mass properties. Both sides are exact up to round-off: a sum over the O(n^2) arc ends of
-// closed-form moments, each with a relative error of a few u, taken about a pole near the
-// centroid (so the shift to the centroid, J_c = J_P - A |g - P|^2, cancels little). For
-// n <= 7 members that is below 1e3 u = 1.1e-13; 1e-12 leaves a factor 9 of margin and would
-// still catch any wrong term (a missed lens is >= 1e-6 of the area here).
-BOOST_AUTO_TEST_CASE(
-    clump_mass_properties_equal_the_oracle_from_touching_to_ninety_percent_overlap,
-    *boost::unit_test::description(
-        "the kernel's area, centroid and polar moment of the union of member discs equal the "
-        "oracle's to 1e-12 relative for two, three, four, six and seven members with overlaps "
-        "(1 - d/(r1 + r2)) from 0 % (touching) to 90 %, unequal radii, holes included.")) {
-    std::vector<std::pair<std::string, std::vector<dem::ClumpMember>>> clumps;
-    const Vec<2> at(0.37, -1.2);
-    for (const double o : {0.0, 0.1, 0.3, 0.5, 0.7, 0.9}) {
-        const std::string tag = " overlap " + std::to_string(o);
-        clumps.push_back({"two equal" + tag, pair_with_overlap(0.1, 0.1, o, 0.4, at)});
-        clumps.push_back({"two unequal" + tag, pair_with_overlap(0.1, 0.04, o, -2.0, at)});
-        clumps.push_back({"three bent" + tag, chain({0.1, 0.07, 0.12}, o, 1.1, at)});
-        clumps.push_back({"four zigzag" + tag, chain({0.05, 0.08, 0.05, 0.08}, o, -1.9, at)});
-        clumps.push_back({"ring of six" + tag, ring(6, 0.05, o, at)});
-        auto centred = ring(6, 0.05, o, at);
-        centred.push_back({at, 0.03}); // a hub that may or may not fill the hole
-        clumps.push_back({"ring and hub" + tag, centred});
-    }
-    double worst = 0.0; // largest relative difference seen, for the log
-    auto track = [&](const dem::UnionMoments& k, const oracle::exact::ClumpMassProperties& o,
-                     double extent) {
-        worst = std::max({worst, std::abs(k.area - o.area) / o.area,
-                          std::abs(k.polar_moment - o.polar_moment) / o.polar_moment,
-                          (k.centroid - Vec<2>(o.centroid.x(), o.centroid.y())).norm() / extent});
-    };
-    for (const auto& [name, members] : clumps) {
-        const dem::UnionMoments k = dem::union_moments(members);
-        const auto o = oracle::exact::clump_mass_properties(to_oracle(members));
-        double extent = 0.0;
-        for (const auto& m : members)
-            extent = std::max(extent, m.radius);
-        track(k, o, extent);
-        BOOST_TEST_CONTEXT(name) {
-            BOOST_TEST(within(k.area, o.area, 1e-12));
-            BOOST_TEST((k.centroid - Vec<2>(o.centroid.x(), o.centroid.y())).norm() <=
-                       1e-12 * extent);
-            BOOST_TEST(within(k.polar_moment, o.polar_moment, 1e-12));
-        }
-    }
-    // Random connected clumps: each new member overlaps a random earlier one by 0-90 %.
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> radius(0.02, 0.1), overlap(0.0, 0.9), angle(0.0, 2 * pi);
-    for (int trial = 0; trial < 40; ++trial) {
-        std::vector<dem::ClumpMember> m{{at, radius(rng)}};
-        const int n = 2 + trial % 6;
-        for (int k = 1; k < n; ++k) {
-            const auto& parent = m[std::size_t(rng() % m.size())];
-            const double r = radius(rng), d = (1.0 - overlap(rng)) * (parent.radius + r);
-            const double a = angle(rng);
-            m.push_back({parent.centre + d * Vec<2>(std::cos(a), std::sin(a)), r});
-        }
-        const dem::UnionMoments k = dem::union_moments(m);
-        const auto o = oracle::exact::clump_mass_properties(to_oracle(m));
-        track(k, o, 0.1);
-        BOOST_TEST_CONTEXT("random clump " << trial << " of " << n << " members") {
-            BOOST_TEST(within(k.area, o.area, 1e-12));
-            BOOST_TEST((k.centroid - Vec<2>(o.centroid.x(), o.centroid.y())).norm() <= 1e-12 * 0.1);
-            BOOST_TEST(within(k.polar_moment, o.polar_moment, 1e-12));
-        }
-    }
-    BOOST_TEST_MESSAGE("mass properties: largest relative difference from the oracle " << worst);
-}
-
 BOOST_AUTO_TEST_CASE(
     a_clump_takes_the_union_mass_and_inertia_times_density_and_thickness,
     *boost::unit_test::description(
@@ -179,10 +72,10 @@ BOOST_AUTO_TEST_CASE(
     dem::Scene<2> scene;
     scene.thickness = 0.3;
     scene.particles.add(Vec<2>(5.0, 5.0), Vec<2>::Zero(), 0.1, 1.0); // a free particle first
-    const auto members = chain({0.1, 0.06, 0.09}, 0.4, 0.8, Vec<2>(1.0, 2.0));
+    const auto members = clump_chain({0.1, 0.06, 0.09}, 0.4, 0.8, Vec<2>(1.0, 2.0));
     const double density = 2500.0;
     const std::size_t c = scene.add_clump(members, density, Vec<2>(0.5, -0.2), 3.0, 0);
-    const auto o = oracle::exact::clump_mass_properties(to_oracle(members));
+    const auto o = oracle::exact::clump_mass_properties(clump_to_oracle(members));
     BOOST_TEST(c == 0u);
     BOOST_TEST(within(scene.clumps.mass[0], density * 0.3 * o.area, 1e-12));
     BOOST_TEST(within(scene.clumps.inertia[0], density * 0.3 * o.polar_moment, 1e-12));
@@ -215,7 +108,7 @@ BOOST_AUTO_TEST_CASE(
     dem::Scene<2> scene;
     scene.gravity = Vec<2>(0.0, -9.81);
     scene.materials = {elastic(1e6, 0.0)};
-    const auto members = chain({0.1, 0.05, 0.08, 0.06}, 0.3, 1.3, Vec<2>(0.2, 3.0));
+    const auto members = clump_chain({0.1, 0.05, 0.08, 0.06}, 0.3, 1.3, Vec<2>(0.2, 3.0));
     const double omega0 = 7.0;
     scene.add_clump(members, 1000.0, Vec<2>(1.5, 4.0), omega0, 0);
     const double M = scene.clumps.mass[0], I = scene.clumps.inertia[0];
@@ -280,7 +173,7 @@ DumbbellRun drop_dumbbell(double k, double zeta) {
     const double lowest = d * std::abs(axis.y()) + r; // centre height at touching
     const Vec<2> X(0.0, lowest);
     const std::vector<dem::ClumpMember> members{{X + d * axis, r}, {X - d * axis, r}};
-    const auto mp = oracle::exact::clump_mass_properties(to_oracle(members));
+    const auto mp = oracle::exact::clump_mass_properties(clump_to_oracle(members));
     oracle::Dumbbell body;
     body.mass = density * mp.area;
     body.inertia = density * mp.polar_moment;
@@ -477,7 +370,7 @@ BOOST_AUTO_TEST_CASE(
     const double r = 0.05, g = 9.81, density = 2000.0;
     const std::vector<dem::ClumpMember> members{
         {Vec<2>(0.0, r), r}, {Vec<2>(0.08, r), r}, {Vec<2>(0.08, r + 0.07), 0.04}};
-    const auto mp = oracle::exact::clump_mass_properties(to_oracle(members));
+    const auto mp = oracle::exact::clump_mass_properties(clump_to_oracle(members));
     const double M = density * mp.area;
     const double k = M * g / (1e-5 * r); // static sag ~ 1e-5 r
     dem::Scene<2> scene;
