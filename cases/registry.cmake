@@ -113,3 +113,6 @@ demefg_study(dem.oblique_impact
 demefg_study(dem.clump_mass
   "clump mass properties (area, centroid, polar moment of the union of discs) against the exact oracle, overlaps 0-90 %"
   LABELS verification)
+demefg_study(dem.clump_impact
+  "clumps in contact: dumbbell impact against the impulse oracle in k, two clumps colliding, the ledger with friction, a clump at rest"
+  LABELS verification)

@@ -13,8 +13,8 @@
 //
 // Written here for the kernel; the oracle side (oracles/exact_geometry/clump_area.hpp)
 // integrates the same boundary with Green's theorem and its own arc selection, on purpose
-// (DESIGN.md §1: a formula needed on both sides is written twice). verification/dem_clump.cpp
-// compares the two.
+// (DESIGN.md §1: a formula needed on both sides is written twice). The study dem.clump_mass
+// (cases/kernel/dem/study_clump_mass.cpp) compares the two.
 #pragma once
 
 #include "geometry/vec.hpp"
