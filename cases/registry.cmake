@@ -126,3 +126,9 @@ demefg_study(dem.oblique_impact
 demefg_study(dem.pour_energy
   "frictional pour of 2,000 discs and 2,000 spheres in a box: energy-ledger balance error against dt (second order), bit-for-bit reruns"
   LABELS verification)
+demefg_study(dem.clump_mass
+  "clump mass properties (area, centroid, polar moment of the union of discs) against the exact oracle, overlaps 0-90 %"
+  LABELS verification)
+demefg_study(dem.clump_impact
+  "clumps in contact: dumbbell impact against the impulse oracle in k, two clumps colliding, the ledger with friction, a clump at rest"
+  LABELS verification)

@@ -1,5 +1,6 @@
 // The nine-disc layouts: the square lattice of the thesis's reading, and a perturbed one whose
 // radii differ by up to +-p r (case nine-disc; see case.hpp).
+#include "cases/framework/splitmix64.hpp"
 #include "cases/nine_disc/case.hpp"
 
 #include <algorithm>
@@ -27,25 +28,6 @@ NineDiscLayout square_nine_disc_layout(double radius) {
 }
 
 namespace {
-
-// splitmix64 (Steele, Lea & Flood 2014): a portable, seeded sequence, the same on every
-// platform (the standard library's distributions are not specified bit for bit).
-class SplitMix64 {
-  public:
-    explicit SplitMix64(unsigned long long seed) : state_(seed) {}
-    /// Uniform in [-1, 1).
-    double symmetric() {
-        state_ += 0x9e3779b97f4a7c15ULL;
-        unsigned long long z = state_;
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        return 2.0 * double(z >> 11) * 0x1.0p-53 - 1.0;
-    }
-
-  private:
-    unsigned long long state_;
-};
 
 // The centre at distance d1 from c1 and d2 from c2 on the side away from `away`.
 Eigen::Vector2d touching_both(const Eigen::Vector2d& c1, double d1, const Eigen::Vector2d& c2,

@@ -1,6 +1,7 @@
 // The pour (see pour.hpp): its scene, its parameters from physical targets, and one run with
 // the energy ledger on.
 #include "cases/kernel/dem/pour.hpp"
+#include "cases/framework/splitmix64.hpp"
 
 #include "cases/framework/progress.hpp"
 #include "cases/framework/study.hpp"
@@ -36,25 +37,6 @@ constexpr double tangential_dashpot = 0.5; // eta_t / eta_n (LAMMPS xgammat) [-]
 constexpr double rolling_friction = 0.1;   // mu_r [-]
 constexpr double rolling_damping = 0.3;    // eta_r [-]
 constexpr unsigned long long seed = 20250611ULL;
-
-// splitmix64 (Steele, Lea & Flood 2014): a portable seeded sequence, the same on every platform
-// (the standard library's distributions are not specified bit for bit).
-class SplitMix64 {
-  public:
-    explicit SplitMix64(unsigned long long s) : state_(s) {}
-    /// Uniform in [-1, 1).
-    double symmetric() {
-        state_ += 0x9e3779b97f4a7c15ULL;
-        unsigned long long z = state_;
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        return 2.0 * double(z >> 11) * 0x1.0p-53 - 1.0;
-    }
-
-  private:
-    unsigned long long state_;
-};
 
 template <int D> double grain_mass(double radius) {
     return dem::particle_mass<D>(density, radius);
