@@ -34,7 +34,7 @@ struct NineDiscLayout {
 
 struct NineDiscSetup {
     oracle::nine_disc::NineDiscParameters block; ///< radius, density, k_n, k_s, dt, damping, cycles
-    oracle::nine_disc::NineDiscTest test{"Test 1", 0.12, 40};
+    oracle::nine_disc::NineDiscTest test = oracle::nine_disc::nine_disc_test_1;
     NineDiscDamping damping = NineDiscDamping::contact_stiffness_proportional;
     bool perturbed = false;
     double radius_perturbation = 0; ///< radii r (1 + p u), u uniform in [-1, 1]
@@ -82,6 +82,9 @@ struct NineDiscMeasurement {
 
 /// The kernel run (throws dem::InstabilityError on a blow-up).
 NineDiscMeasurement run_nine_disc_dem(const NineDiscSetup& setup);
+
+/// max |F_t|/F_n over the compressive contacts (0 when none).
+double max_tangential_ratio(const std::vector<NineDiscContactForce>& contacts);
 
 /// The oracles: the exact chain (square layout; every cycle) or the static equilibrium of the
 /// contact spring network of the layout after the walls' travel (any layout; final state).

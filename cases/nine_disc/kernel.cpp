@@ -98,11 +98,9 @@ template <class Model> NineDiscMeasurement run(const NineDiscSetup& s, const Mod
             const Eigen::Vector2d t(-k.normal.y(), k.normal.x());
             k.tangential_force = c.tangential.force.dot(t);
         }
-        if (k.normal_force > 0)
-            out.max_tangential_ratio =
-                std::max(out.max_tangential_ratio, std::abs(k.tangential_force) / k.normal_force);
         out.contacts.push_back(k);
     }
+    out.max_tangential_ratio = max_tangential_ratio(out.contacts);
     const double boundary = solver.energy().boundary_work;
     out.ledger_drift = boundary != 0 ? std::abs(solver.energy().total() - energy_0) / boundary : 0;
     out.wall_seconds = seconds_since(t0);

@@ -82,13 +82,19 @@ NineDiscMeasurement run_nine_disc_oracle(const NineDiscSetup& s) {
         f.normal = eq.normal[k];
         f.normal_force = eq.normal_force[k];
         f.tangential_force = eq.tangential_force[k];
-        if (f.normal_force > 0)
-            out.max_tangential_ratio =
-                std::max(out.max_tangential_ratio, std::abs(f.tangential_force) / f.normal_force);
         out.contacts.push_back(f);
     }
+    out.max_tangential_ratio = max_tangential_ratio(out.contacts);
     out.wall_seconds = seconds_since(t0);
     return out;
+}
+
+double max_tangential_ratio(const std::vector<NineDiscContactForce>& contacts) {
+    double ratio = 0;
+    for (const auto& c : contacts)
+        if (c.normal_force > 0)
+            ratio = std::max(ratio, std::abs(c.tangential_force) / c.normal_force);
+    return ratio;
 }
 
 ContactForceComparison compare_contact_forces(const std::vector<NineDiscContactForce>& kernel,
