@@ -26,8 +26,7 @@ AsperitySurface even_asperity_surface(int count, double base_radius, double gap_
     return s;
 }
 
-void validate_asperity_input(const AsperityInput& in, bool needs_tolerance) {
-    const AsperitySurface& s = in.surface;
+void validate_asperity_surface(const AsperitySurface& s) {
     require(s.size() >= 2 && s.radius.size() == s.size(), "base_count", double(s.size()),
             "[2, inf) (with one radius per centre)");
     for (std::size_t j = 0; j < s.size(); ++j) {
@@ -39,6 +38,11 @@ void validate_asperity_input(const AsperityInput& in, bool needs_tolerance) {
                     "[0, inf) m (base discs in increasing x, not overlapping)");
         }
     }
+}
+
+void validate_asperity_input(const AsperityInput& in, bool needs_tolerance) {
+    const AsperitySurface& s = in.surface;
+    validate_asperity_surface(s);
     require_positive("radius", in.radius);
     require_positive("mass", in.mass);
     require_positive("gravity", in.gravity);

@@ -116,6 +116,10 @@ class AsperityPastEnd : public std::runtime_error {
 /// substrate, a start beyond the first or last base disc.
 void validate_asperity_input(const AsperityInput& input, bool needs_tolerance);
 
+/// The surface part of validate_asperity_input: at least 2 discs, one radius each, radii > 0,
+/// centres finite, increasing and not overlapping (to 1e-12 of the radii).
+void validate_asperity_surface(const AsperitySurface& surface);
+
 namespace asperity_detail {
 
 struct Vec2 {
