@@ -95,6 +95,11 @@ demefg_study(asperity.restitution_mapping
 demefg_study(asperity.overlap_convergence
   "DEM against the hard disc as G grows; dt convergence" LABELS verification)
 
+# Asperity parametric studies (thesis §5.4.4-5.4.8, Fig. 5-11 to 5-23): cases/asperity/
+demefg_study(asperity.gap
+  "final distance against mean height, height variance and collision angle on 44 gap surfaces (Fig. 5-11 to 5-14)"
+  LABELS verification QUICK)
+
 # One body on a plane with friction and rolling resistance: cases/incline/
 demefg_study(incline.regimes
   "rolling or sliding down an incline across tan(theta) = mu (1 + kappa)/kappa, and rolling to rest, against the rigid body"

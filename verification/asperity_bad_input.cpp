@@ -78,3 +78,28 @@ BOOST_AUTO_TEST_CASE(
     rejects<std::invalid_argument>([&] { oracle::solve_asperity_event_driven(in); },
                                    {"start", "overlaps base disc 0"});
 }
+
+BOOST_AUTO_TEST_CASE(
+    mixed_surface_parameters_are_checked,
+    *boost::unit_test::description(
+        "a distribution parameter with surface=even, a fractional or negative seed and a negative "
+        "deviation are refused naming the parameter; the same seed gives the same surface.")) {
+    rejects<UsageError>([] { setup_with("seed", "3"); }, {"seed", "3", "surface=mixed only"});
+    rejects<UsageError>([] { setup_with("gap_ratio_sd", "0.1"); },
+                        {"gap_ratio_sd", "0.1", "surface=mixed only"});
+    const auto mixed_with = [](const std::string& name, const std::string& value) {
+        Parameters p = asperity_parameters();
+        p.set("surface", "mixed");
+        p.set(name, value);
+        return asperity_setup(p);
+    };
+    rejects<UsageError>([&] { mixed_with("seed", "2.5"); }, {"seed", "2.5", "integers"});
+    rejects<UsageError>([&] { mixed_with("seed", "-1"); }, {"seed", "-1"});
+    rejects<UsageError>([&] { mixed_with("base_radius_sd", "-0.001"); },
+                        {"base_radius_sd", "-0.001", "[0, inf)"});
+    const AsperitySetup a = mixed_with("seed", "11"), b = mixed_with("seed", "11"),
+                        c = mixed_with("seed", "12");
+    BOOST_TEST(a.surface.centre_x == b.surface.centre_x);
+    BOOST_TEST(a.surface.radius == b.surface.radius);
+    BOOST_TEST(a.surface.radius != c.surface.radius);
+}

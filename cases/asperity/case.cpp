@@ -45,6 +45,7 @@
 // ============================================================================================
 #include "cases/asperity/case.hpp"
 
+#include "cases/asperity/mixed_surface.hpp"
 #include "cases/framework/progress.hpp"
 
 #include "oracles/asperity/event_driven.hpp"
@@ -59,6 +60,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -75,6 +77,15 @@ Parameters asperity_parameters() {
                    "number of base discs (an integer)"),
             number("gap_ratio", "-", 0.0, non_negative(),
                    "gap between base disc edges as a multiple of base_radius"),
+            choice("surface", {"even", "mixed"}, "even",
+                   "even: equal base discs and gaps; mixed: radii and gap ratios drawn from "
+                   "normal distributions about base_radius and gap_ratio (thesis §5.4.6)"),
+            number("base_radius_sd", "m", 0.005, non_negative(),
+                   "surface=mixed: standard deviation of the base radii"),
+            number("gap_ratio_sd", "-", 0.25, non_negative(),
+                   "surface=mixed: standard deviation of the gap ratios"),
+            number("seed", "-", 1.0, Range{0.0, 4294967295.0, true, true},
+                   "surface=mixed: the generator's seed (an integer)"),
             number("density", "kg/m^3", 2000.0, positive(), "density of all discs"),
             number("shear_modulus", "Pa", 1e11, positive(), "Hertz shear modulus G"),
             number("poisson_ratio", "-", 0.3, Range{-1.0, 0.5, false, true},
@@ -115,6 +126,28 @@ AsperitySetup asperity_setup(const Parameters& p) {
         p.reject("base_count", "the integers in [3, 1e+05]", "a number of discs");
     s.base_count = int(count);
     s.gap_ratio = p.number("gap_ratio");
+    s.surface_kind = p.choice("surface");
+    for (const char* name : {"base_radius_sd", "gap_ratio_sd", "seed"})
+        if (s.surface_kind == "even" && p.given(name))
+            throw UsageError(std::string("parameter ") + name + " = " + p.text(name) +
+                             " applies to surface=mixed only (surface is even: equal base discs "
+                             "and gaps)");
+    const double seed = p.number("seed");
+    if (seed != std::floor(seed)) p.reject("seed", "the integers in [0, 4294967295]", "a seed");
+    s.seed = (unsigned long)seed;
+    s.base_radius_sd = p.number("base_radius_sd");
+    s.gap_ratio_sd = p.number("gap_ratio_sd");
+    if (s.surface_kind == "mixed") {
+        s.surface = mixed_asperity_surface(
+            {s.base_count, s.base_radius, s.base_radius_sd, s.gap_ratio, s.gap_ratio_sd, s.seed});
+    } else {
+        s.base_radius_sd = s.gap_ratio_sd = 0.0;
+        s.seed = 0;
+        s.surface = oracle::even_asperity_surface(s.base_count, s.base_radius, s.gap_ratio);
+    }
+    const double largest_base = *std::max_element(s.surface.radius.begin(), s.surface.radius.end());
+    const double smallest_base =
+        *std::min_element(s.surface.radius.begin(), s.surface.radius.end());
     s.density = p.number("density");
     s.gravity = p.number("gravity");
     s.initial_velocity = p.number("initial_velocity");
@@ -128,8 +161,9 @@ AsperitySetup asperity_setup(const Parameters& p) {
         p.reject("damping_ratio", "[0, " + format_number(beta_limit) + ")",
                  "above it a Hertz contact with tension=full never separates");
     s.mass = dem::particle_mass<2>(s.density, s.radius);
+    // k_H grows with R~: the largest base disc makes the stiffest contact.
     s.hertz_stiffness = dem::hertz_stiffness_pfc(s.shear_modulus, s.poisson_ratio,
-                                                 dem::hertz_radius_pfc(s.radius, s.base_radius));
+                                                 dem::hertz_radius_pfc(s.radius, largest_base));
     require_positive(p, "the disc mass", s.mass, "kg/m", {"radius", "density"});
     require_positive(p, "the Hertz stiffness", s.hertz_stiffness, "N/m^1.5",
                      {"shear_modulus", "poisson_ratio", "radius", "base_radius"});
@@ -140,13 +174,21 @@ AsperitySetup asperity_setup(const Parameters& p) {
                      0.5 * s.density * std::numbers::pi * s.radius * s.radius * s.initial_velocity *
                          s.initial_velocity,
                      "J/m", {"density", "radius", "initial_velocity"});
-    const double reach =
-        std::sqrt((s.radius + s.base_radius) * (s.radius + s.base_radius) - s.radius * s.radius);
-    s.pocket_free_play = s.spacing - 2.0 * reach;
+    if (s.surface_kind == "even") {
+        const double reach = std::sqrt((s.radius + s.base_radius) * (s.radius + s.base_radius) -
+                                       s.radius * s.radius);
+        s.pocket_free_play = s.spacing - 2.0 * reach;
+    } else {
+        s.pocket_free_play = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k + 1 < s.base_count; ++k)
+            s.pocket_free_play =
+                std::max(s.pocket_free_play,
+                         oracle::asperity_detail::pocket_free_play(s.surface, k, s.radius));
+    }
 
     // Every normal impact speed is below the speed the disc can have anywhere: v0 plus the
     // fall from the top of a base disc to the substrate at most.
-    const double fall = s.radius + s.base_radius;
+    const double fall = s.radius + largest_base;
     s.max_impact_speed =
         std::sqrt(s.initial_velocity * s.initial_velocity + 2.0 * s.gravity * fall);
     // Peak overlap of an elastic Hertz impact at that speed, (5 m V^2 / (4 k_H))^(2/5), and
@@ -155,14 +197,14 @@ AsperitySetup asperity_setup(const Parameters& p) {
         5.0 * s.mass * s.max_impact_speed * s.max_impact_speed / (4.0 * s.hertz_stiffness), 0.4);
     // At the hardest impact the overlap must stay below the base disc's radius, or the disc
     // passes through it (the G = 1 GPa row of the stiffness study reaches 0.2 r_b).
-    if (!(peak < s.base_radius))
-        throw UsageError(
-            "parameters shear_modulus = " + p.text("shear_modulus") +
-            ", poisson_ratio = " + p.text("poisson_ratio") + ", density = " + p.text("density") +
-            ", initial_velocity = " + p.text("initial_velocity") +
-            " give a peak Hertz overlap of " + format_number(peak) +
-            " m at the hardest impact, not below base_radius = " + p.text("base_radius") +
-            " m: the disc would pass through a base disc (raise shear_modulus)");
+    if (!(peak < smallest_base))
+        throw UsageError("parameters shear_modulus = " + p.text("shear_modulus") +
+                         ", poisson_ratio = " + p.text("poisson_ratio") + ", density = " +
+                         p.text("density") + ", initial_velocity = " + p.text("initial_velocity") +
+                         " give a peak Hertz overlap of " + format_number(peak) +
+                         " m at the hardest impact, not below the smallest base radius " +
+                         format_number(smallest_base) +
+                         " m: the disc would pass through a base disc (raise shear_modulus)");
     const double k_tangent = 1.5 * s.hertz_stiffness * std::sqrt(peak);
     const double c = 2.0 * s.damping_ratio * std::sqrt(s.mass * k_tangent);
     s.stable_dt = dem::critical_time_step(k_tangent, c, s.mass);
@@ -209,12 +251,12 @@ AsperitySetup asperity_setup(const Parameters& p) {
 
 oracle::AsperityInput asperity_oracle_input(const AsperitySetup& s) {
     oracle::AsperityInput in;
-    in.surface = oracle::even_asperity_surface(s.base_count, s.base_radius, s.gap_ratio);
+    in.surface = s.surface;
     in.radius = s.radius;
     in.mass = s.mass;
     in.gravity = s.gravity;
     in.start_x = in.surface.centre_x.front();
-    in.start_y = s.radius + s.base_radius; // on top of the first base disc, touching
+    in.start_y = s.radius + s.surface.radius.front(); // on top of the first base disc, touching
     in.start_vx = s.initial_velocity;
     in.start_vy = 0.0;
     in.restitution = s.restitution;
@@ -239,7 +281,7 @@ const char* outcome_text(TravelOutcome outcome) {
 AsperityMeasurement measurement_from_oracle(const AsperitySetup& s,
                                             const oracle::AsperityResult& r) {
     AsperityMeasurement m;
-    const double x0 = s.base_radius;
+    const double x0 = s.surface.centre_x.front();
     m.outcome = r.trapped            ? TravelOutcome::trapped
                 : r.rest_valley >= 0 ? TravelOutcome::rests
                                      : TravelOutcome::moving;
@@ -255,12 +297,18 @@ AsperityMeasurement measurement_from_oracle(const AsperitySetup& s,
     m.primary_loss.assign(std::size_t(s.base_count), 0.0);
     m.total_loss.assign(std::size_t(s.base_count), 0.0);
     m.contacts_per_disc.assign(std::size_t(s.base_count), 0);
+    double lost = 0.0; // collision losses so far [J/m]
     for (const auto& c : r.collisions) {
-        if (c.base < 0) continue;
-        const auto j = std::size_t(c.base);
-        m.total_loss[j] += c.energy_lost;
-        if (c.primary) m.primary_loss[j] = c.energy_lost;
-        ++m.contacts_per_disc[j];
+        if (c.base >= 0) {
+            const auto j = std::size_t(c.base);
+            m.total_loss[j] += c.energy_lost;
+            if (c.primary) m.primary_loss[j] = c.energy_lost;
+            ++m.contacts_per_disc[j];
+            // The start disc is touched from the start: not a disc the motion reaches.
+            if (c.primary && c.base != 0)
+                m.first_contacts.push_back({c.base, c.time, c.x, c.contact_angle, lost});
+        }
+        lost += c.energy_lost;
     }
     return m;
 }
@@ -316,8 +364,9 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     const auto clock_start = std::chrono::steady_clock::now();
     dem::Scene<2> scene;
     scene.gravity = Vec<2>(0.0, -s.gravity);
-    const double x0 = s.base_radius;
-    const double base_mass = dem::particle_mass<2>(s.density, s.base_radius);
+    const auto& bx = s.surface.centre_x;
+    const auto& br = s.surface.radius;
+    const double x0 = bx.front();
     // Material 0: the disc and the base discs (G, nu, zeta; a disc-base pair gets k_H from
     // R~ of the two radii, s.hertz_stiffness). Material 1: the rigid substrate with the same
     // zeta (a disc on it gets k_H from R~ = r).
@@ -328,16 +377,14 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     dem::Material substrate; // rigid
     substrate.damping_ratio = s.damping_ratio;
     scene.materials = {grain, substrate};
-    scene.particles.add(Vec<2>(x0, s.radius + s.base_radius), Vec<2>(s.initial_velocity, 0.0),
-                        s.radius, s.mass);
-    for (int j = 0; j < s.base_count; ++j)
-        scene.particles.add(Vec<2>(x0 + s.spacing * j, 0.0), Vec<2>::Zero(), s.base_radius,
-                            base_mass, true);
-    const double x_last = x0 + s.spacing * (s.base_count - 1);
+    const double y_start = s.radius + br.front();
+    scene.particles.add(Vec<2>(x0, y_start), Vec<2>(s.initial_velocity, 0.0), s.radius, s.mass);
+    for (std::size_t j = 0; j < bx.size(); ++j)
+        scene.particles.add(Vec<2>(bx[j], 0.0), Vec<2>::Zero(), br[j],
+                            dem::particle_mass<2>(s.density, br[j]), true);
+    const double x_last = bx.back();
     // The substrate: reached only through gaps wide enough (gap_ratio large).
-    scene
-        .add_wall(
-            dem::SegmentWall(Vec<2>(x0 - s.base_radius, 0.0), Vec<2>(x_last + s.base_radius, 0.0)))
+    scene.add_wall(dem::SegmentWall(Vec<2>(x0 - br.front(), 0.0), Vec<2>(x_last + br.back(), 0.0)))
         .material = 1;
 
     dem::SolverOptions options;
@@ -353,13 +400,13 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     m.contacts_per_disc.assign(n_base, 0);
     std::vector<char> touching(n_base, 0), primary_open(n_base, 0), seen(n_base, 0);
     const long sample_every = std::max(1L, std::lround(ctl.sample_interval / s.dt));
-    const double y_start = s.radius + s.base_radius;
     const double kinetic_0 = 0.5 * s.mass * s.initial_velocity * s.initial_velocity;
     Progress progress("asperity kernel run (at rest in a valley ends it)", 0.0);
     double total_0 = 0.0, worst_balance = 0.0, slow_since = -1.0, mechanical = 0.0;
     for (;;) {
-        const Vec<2> x_n = x;      // level n
-        const Vec<2> v_before = v; // v^{n-1/2}
+        const Vec<2> x_n = x;                                     // level n
+        const Vec<2> v_before = v;                                // v^{n-1/2}
+        const double dissipated_before = solver.energy().dashpot; // through step n-1 [J/m]
         if (ctl.vtk_every > 0 && solver.step_count() % ctl.vtk_every == 0)
             dem::write_vtp<2>((std::filesystem::path(ctl.vtk_dir) /
                                ("asperity_" + std::to_string(solver.step_count()) + ".vtp"))
@@ -404,6 +451,11 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         }
         for (std::size_t j = 0; j < n_base; ++j) {
             if (now[j] && !touching[j]) {
+                if (m.contacts_per_disc[j] == 0 && j != 0) // first contact, not the start disc
+                    m.first_contacts.push_back(
+                        {int(j), t, x_n.x(),
+                         std::atan2(x_n.y(), x_n.x() - bx[j]), // from the base centre (y = 0)
+                         dissipated_before});
                 ++m.contacts_per_disc[j];
                 ++m.collision_count;
             }
@@ -437,9 +489,12 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         }
         // A pocket holds the disc once it is on the substrate with less mechanical energy
         // (kinetic + strain + m g y, base centres at y = 0) than the top of a base disc needs.
+        const int k = oracle::asperity_detail::valley_of(s.surface, x_n.x());
         if (on_substrate && s.pocket_free_play > 0.0 &&
+            oracle::asperity_detail::pocket_free_play(s.surface, k, s.radius) > 0.0 &&
             ledger.kinetic + ledger.strain + s.mass * s.gravity * x_n.y() <
-                s.mass * s.gravity * (s.radius + s.base_radius)) {
+                s.mass * s.gravity *
+                    oracle::asperity_detail::pocket_escape_height(s.surface, k, s.radius)) {
             slow_since = t;
             m.outcome = TravelOutcome::trapped;
             break;
@@ -457,7 +512,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     m.rest_x = x.x();
     m.rest_valley = m.outcome == TravelOutcome::moving || m.outcome == TravelOutcome::leaves
                         ? 0
-                        : int(std::floor((x.x() - x0) / s.spacing)) + 1;
+                        : oracle::asperity_detail::valley_of(s.surface, x.x()) + 1;
     m.travel_distance = x.x() - x0;
     m.energy_dissipated = -mechanical; // E_m(0) = kinetic_0 + 0 strain + 0 potential
     m.energy_dissipated += kinetic_0;

@@ -6,6 +6,7 @@
 #include "cases/framework/parameters.hpp"
 #include "oracles/asperity/model.hpp"
 
+#include <string>
 #include <vector>
 
 namespace demefg::cases {
@@ -26,13 +27,21 @@ const char* outcome_text(TravelOutcome outcome);
 
 /// Validated physical set-up (SI units; 2D discs carry mass per unit thickness).
 struct AsperitySetup {
+    /// even: base_count discs of base_radius with edge gaps gap_ratio * base_radius;
+    /// mixed: radii and gap ratios drawn from truncated normal distributions about those
+    /// means (cases/asperity/mixed_surface.hpp, seeded).
+    std::string surface_kind = "even";
     double radius = 0, base_radius = 0, gap_ratio = 0, density = 0, gravity = 0;
+    double base_radius_sd = 0, gap_ratio_sd = 0; ///< mixed: standard deviations [m], [-]
+    unsigned long seed = 0;                      ///< mixed: the generator's seed
     int base_count = 0;
+    /// The base discs (centres on y = 0, in increasing x), the kernel's and the oracle's.
+    oracle::AsperitySurface surface;
     double initial_velocity = 0;
     double shear_modulus = 0, poisson_ratio = 0, damping_ratio = 0;
-    double mass = 0;             ///< rho pi r^2 [kg/m]
-    double hertz_stiffness = 0;  ///< k_H of a moving-disc/base-disc contact [N/m^1.5]
-    double spacing = 0;          ///< base centre spacing (2 + gap_ratio) r_b [m]
+    double mass = 0;            ///< rho pi r^2 [kg/m]
+    double hertz_stiffness = 0; ///< k_H of a moving-disc/base-disc contact [N/m^1.5]
+    double spacing = 0; ///< base centre spacing (2 + gap_ratio) r_b [m] (mixed: of the means)
     double max_impact_speed = 0; ///< bound on any normal impact speed [m/s]
     double stable_dt = 0;        ///< central-difference limit at that impact's peak [s]
     double dt = 0;               ///< DEM step [s]
@@ -40,6 +49,7 @@ struct AsperitySetup {
     /// Horizontal free play on the substrate between two base discs [m], spacing - 2
     /// sqrt((r + r_b)^2 - r^2): positive, every valley is a pocket (the disc reaches the
     /// substrate and cannot touch both base discs there, so it never rests in a valley).
+    /// Mixed surfaces: the largest over the valleys (positive: some valley is a pocket).
     double pocket_free_play = 0;
     double restitution = 0;       ///< the oracle's e
     std::string restitution_from; ///< "given", "kawaguchi" or "hertz"
@@ -49,6 +59,19 @@ AsperitySetup asperity_setup(const Parameters& params);
 
 /// The hard-disc oracle's input for a set-up (start on top of the first base disc).
 oracle::AsperityInput asperity_oracle_input(const AsperitySetup& setup);
+
+/// The moving disc's first contact with a base disc (thesis §5.4.5: "the contacting angle
+/// when the moving disc hits a new base disc").
+struct FirstContact {
+    int base = 0;     ///< base disc index (0-based)
+    double time = 0;  ///< [s]
+    double x = 0;     ///< moving disc centre [m]
+    double angle = 0; ///< contact angle gamma from the +x axis [rad] (oracle/asperity/profile.hpp)
+    /// Energy dissipated from the start until just before this contact [J/m]: the kernel's
+    /// dashpot ledger, the oracle's collision losses (its chatter ends, below 1e-5 m/s, not
+    /// counted: < 1e-10 of the start energy each).
+    double dissipated_before = 0;
+};
 
 /// What one travel gave (kernel or oracle), in the case's output names.
 struct AsperityMeasurement {
@@ -71,6 +94,9 @@ struct AsperityMeasurement {
     /// first contact with it and in all contacts with it [J/m], and its contact count.
     std::vector<double> primary_loss, total_loss;
     std::vector<long> contacts_per_disc;
+    /// The first contact with each base disc after the start disc, in the order reached:
+    /// the collision angles of thesis §5.4.5-5.4.7 as they happen ("actual" angles).
+    std::vector<FirstContact> first_contacts;
 };
 
 struct AsperityDemControls {

@@ -96,8 +96,7 @@ ProfileStatistics profile_statistics_by_quadrature(const AsperitySurface& s, dou
     ProfileStatistics p;
     p.length = b - a;
     p.mean = integrate(s, 1, points, tolerance * r_max * p.length) / p.length;
-    const double square =
-        integrate(s, 2, points, tolerance * r_max * r_max * p.length) / p.length;
+    const double square = integrate(s, 2, points, tolerance * r_max * r_max * p.length) / p.length;
     p.variance = square - p.mean * p.mean;
     return p;
 }
@@ -122,11 +121,11 @@ double even_collision_angle(double radius, double base_radius, double gap_ratio)
     require_non_negative("gap_ratio", gap_ratio);
     const double ratio = base_radius * (1.0 + 0.5 * gap_ratio) / (radius + base_radius);
     if (!(ratio < 1.0))
-        throw std::invalid_argument(
-            "gap_ratio = " + format_number(gap_ratio) +
-            " is outside the range where a disc of radius " + format_number(radius) +
-            " m touches both base discs of a valley: [0, " +
-            format_number(2.0 * radius / base_radius) + ")");
+        throw std::invalid_argument("gap_ratio = " + format_number(gap_ratio) +
+                                    " is outside the range where a disc of radius " +
+                                    format_number(radius) +
+                                    " m touches both base discs of a valley: [0, " +
+                                    format_number(2.0 * radius / base_radius) + ")");
     return std::numbers::pi - std::acos(ratio);
 }
 

@@ -1,0 +1,41 @@
+// Collision-angle measures of a travel (cases/asperity/collision_angles.hpp).
+#include "cases/asperity/collision_angles.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace demefg::cases {
+
+CollisionAngleSummary summarise_collision_angles(const AsperitySetup& s,
+                                                 const AsperityMeasurement& m) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    CollisionAngleSummary c;
+    c.collisions = int(m.first_contacts.size());
+    c.mean_angle = c.max_angle = c.relative_distance = nan;
+    if (m.first_contacts.empty()) return c;
+    double sum = 0.0;
+    const FirstContact* largest = &m.first_contacts.front();
+    for (const auto& f : m.first_contacts) {
+        sum += f.angle;
+        if (f.angle > largest->angle) largest = &f;
+    }
+    c.mean_angle = sum / double(c.collisions);
+    c.max_angle = largest->angle;
+    c.max_angle_base = largest->base;
+    c.max_angle_distance = largest->x - s.surface.centre_x.front();
+    if (m.outcome == TravelOutcome::rests) {
+        c.relative_distance = c.max_angle_distance / m.travel_distance;
+        // rest_valley k (from 1) lies between base discs k-1 and k (from 0).
+        c.rests_at_max_angle = m.rest_valley == largest->base;
+    }
+    return c;
+}
+
+double dissipated_through_collision(const AsperityMeasurement& m, int k) {
+    const int reached = int(m.first_contacts.size());
+    if (reached > k) return m.first_contacts[std::size_t(k)].dissipated_before;
+    if (reached == k && m.outcome == TravelOutcome::rests) return m.energy_dissipated;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+} // namespace demefg::cases

@@ -1,0 +1,34 @@
+// The collision-angle measures of thesis §5.4.5-5.4.7, from a travel's first contacts with
+// each base disc (AsperityMeasurement::first_contacts, kernel or oracle alike):
+//   - the average actual collision angle (§5.4.6: "the sum of the collision angles divided by
+//     the number of collisions", over the base discs the disc reaches);
+//   - the energy dissipated "at the 15th collision" (Fig. 5-18), here from the start until the
+//     disc reaches a 16th new base disc (or comes to rest having reached 15);
+//   - the largest collision angle, where it happens, and L_r = S_gamma,max / S_stop (eq. 5.45);
+//     whether the disc rests in the valley before that base disc (§5.4.7).
+// Angles are contact angles from the +x axis, in [pi/2, pi] for a disc hitting the next base
+// disc from its valley (oracles/asperity/profile.hpp states both readings of eq. 5.44).
+#pragma once
+
+#include "cases/asperity/case.hpp"
+
+namespace demefg::cases {
+
+struct CollisionAngleSummary {
+    int collisions = 0;              ///< base discs reached after the start disc
+    double mean_angle = 0;           ///< [rad]; NaN without collisions
+    double max_angle = 0;            ///< [rad]; NaN without collisions
+    int max_angle_base = -1;         ///< base disc (0-based) of the largest angle
+    double max_angle_distance = 0;   ///< S_gamma,max: its centre x minus the start x [m]
+    double relative_distance = 0;    ///< L_r = S_gamma,max / S_stop (rests only; else NaN)
+    bool rests_at_max_angle = false; ///< at rest in the valley just before max_angle_base
+};
+
+CollisionAngleSummary summarise_collision_angles(const AsperitySetup& setup,
+                                                 const AsperityMeasurement& m);
+
+/// Energy dissipated [J/m] until the disc reaches its (k+1)-th new base disc; if it comes to
+/// rest having reached exactly k, its energy_dissipated; NaN if it reached fewer than k.
+double dissipated_through_collision(const AsperityMeasurement& m, int k);
+
+} // namespace demefg::cases
