@@ -99,6 +99,9 @@ demefg_study(asperity.overlap_convergence
 demefg_study(asperity.gap
   "final distance against mean height, height variance and collision angle on 44 gap surfaces (Fig. 5-11 to 5-14)"
   LABELS verification QUICK)
+demefg_study(asperity.mixed
+  "250 seeded mixed surfaces: actual collision angles, dissipation by the 15th collision, rest at the largest angle (Fig. 5-15 to 5-19)"
+  LABELS verification QUICK)
 
 # One body on a plane with friction and rolling resistance: cases/incline/
 demefg_study(incline.regimes

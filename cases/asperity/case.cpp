@@ -287,6 +287,7 @@ AsperityMeasurement measurement_from_oracle(const AsperitySetup& s,
                                      : TravelOutcome::moving;
     m.rest_valley = r.rest_valley + 1;
     m.rest_x = r.rest_x;
+    m.rest_y = r.rest_y;
     m.travel_distance = r.rest_x - x0;
     m.time_to_rest = r.time_to_rest;
     m.collision_count = long(r.collisions.size());
@@ -344,9 +345,9 @@ AsperityMeasurement run_asperity_oracle(const AsperitySetup& s, double sample_in
 // 5.39-5.41), the samples, the collision count (contact episodes with base discs) and the
 // rest test.
 //
-// Rest: the disc touches two adjacent base discs and its speed has stayed below rest_speed
-// for rest_hold seconds. rest_speed = 1e-3 m/s: below it the disc's rocking in the valley
-// changes the time to rest by less than 0.1 s (the oracle's time to rest moves by 0.09 s
+// Rest: the disc touches two base discs (adjacent ones on an even surface) and its speed has stayed
+// below rest_speed for rest_hold seconds. rest_speed = 1e-3 m/s: below it the disc's rocking in the
+// valley changes the time to rest by less than 0.1 s (the oracle's time to rest moves by 0.09 s
 // between chatter speeds 1e-3 and 1e-6 m/s); rest_hold = 0.2 s spans several rocking
 // periods at that speed and many contact periods, so a turning point is not taken for rest.
 
@@ -499,7 +500,9 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
             m.outcome = TravelOutcome::trapped;
             break;
         }
-        const bool valley = touching_count == 2 && std::abs(first - second) == 1;
+        // Two base discs (adjacent on an even surface; on a mixed one a low disc between them
+        // may be out of reach).
+        const bool valley = touching_count == 2 && first != second;
         if (valley && v_n.norm() < rest_speed) {
             if (slow_since < 0.0) slow_since = t;
             if (t - slow_since >= rest_hold) break;
@@ -510,6 +513,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     m.steps = solver.step_count();
     m.time_to_rest = slow_since;
     m.rest_x = x.x();
+    m.rest_y = x.y();
     m.rest_valley = m.outcome == TravelOutcome::moving || m.outcome == TravelOutcome::leaves
                         ? 0
                         : oracle::asperity_detail::valley_of(s.surface, x.x()) + 1;

@@ -80,7 +80,7 @@ struct AsperityMeasurement {
     int rest_valley = 0;
     /// rest: the position and the time of rest; trapped: the position and the time when
     /// the pocket closed; moving: the position at the end time (time_to_rest = that time)
-    double rest_x = 0, travel_distance = 0, time_to_rest = 0;
+    double rest_x = 0, rest_y = 0, travel_distance = 0, time_to_rest = 0;
     long collision_count = 0;
     double energy_dissipated = 0;    ///< E_m(0) - E_m(rest) [J/m]
     double energy_balance_error = 0; ///< kernel: max |E_t(t) - E_t(0)| / E_k(0)

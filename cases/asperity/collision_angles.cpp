@@ -25,8 +25,12 @@ CollisionAngleSummary summarise_collision_angles(const AsperitySetup& s,
     c.max_angle_distance = largest->x - s.surface.centre_x.front();
     if (m.outcome == TravelOutcome::rests) {
         c.relative_distance = c.max_angle_distance / m.travel_distance;
-        // rest_valley k (from 1) lies between base discs k-1 and k (from 0).
-        c.rests_at_max_angle = m.rest_valley == largest->base;
+        // At rest against that base disc: its centre distance r + r_j, to the DEM's static
+        // overlap ((m g / k_H)^(2/3) ~ 3e-5 m at the thesis values) with a margin of 3.
+        const auto j = std::size_t(largest->base);
+        const double gap = std::hypot(m.rest_x - s.surface.centre_x[j], m.rest_y) -
+                           (s.radius + s.surface.radius[j]);
+        c.rests_at_max_angle = std::abs(gap) <= 1e-4;
     }
     return c;
 }

@@ -5,7 +5,7 @@
 //   - the energy dissipated "at the 15th collision" (Fig. 5-18), here from the start until the
 //     disc reaches a 16th new base disc (or comes to rest having reached 15);
 //   - the largest collision angle, where it happens, and L_r = S_gamma,max / S_stop (eq. 5.45);
-//     whether the disc rests in the valley before that base disc (§5.4.7).
+//     whether the disc comes to rest against that base disc (§5.4.7).
 // Angles are contact angles from the +x axis, in [pi/2, pi] for a disc hitting the next base
 // disc from its valley (oracles/asperity/profile.hpp states both readings of eq. 5.44).
 #pragma once
@@ -21,7 +21,7 @@ struct CollisionAngleSummary {
     int max_angle_base = -1;         ///< base disc (0-based) of the largest angle
     double max_angle_distance = 0;   ///< S_gamma,max: its centre x minus the start x [m]
     double relative_distance = 0;    ///< L_r = S_gamma,max / S_stop (rests only; else NaN)
-    bool rests_at_max_angle = false; ///< at rest in the valley just before max_angle_base
+    bool rests_at_max_angle = false; ///< at rest against max_angle_base
 };
 
 CollisionAngleSummary summarise_collision_angles(const AsperitySetup& setup,

@@ -35,10 +35,13 @@ oracle::AsperitySurface mixed_asperity_surface(const MixedSurfaceSpec& m) {
     oracle::AsperitySurface s;
     double x = 0.0, previous_radius = 0.0, gap = 0.0;
     for (int j = 0; j < m.count; ++j) {
+        const double largest = m.mean_radius + 3.0 * m.radius_sd;
         const double r =
-            truncated_normal(rng.get(), m.mean_radius, m.radius_sd,
-                             std::max(m.mean_radius / 5.0, m.mean_radius - 3.0 * m.radius_sd),
-                             m.mean_radius + 3.0 * m.radius_sd);
+            j == 0
+                ? largest
+                : truncated_normal(rng.get(), m.mean_radius, m.radius_sd,
+                                   std::max(m.mean_radius / 5.0, m.mean_radius - 3.0 * m.radius_sd),
+                                   largest);
         x = j == 0 ? r : x + previous_radius + gap + r;
         s.centre_x.push_back(x);
         s.radius.push_back(r);

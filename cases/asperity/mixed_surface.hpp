@@ -6,10 +6,12 @@
 // discs". Here: radius r_j ~ N(mean_radius, radius_sd), gap ratio eta_j ~ N(mean_gap_ratio,
 // gap_ratio_sd), each truncated to mean +- 3 sd by redrawing, and further to r_j >=
 // mean_radius / 5 and eta_j >= 0 (base discs never overlap); the edge gap between discs j and
-// j+1 is eta_j * mean_radius (thesis §5.4.4: "spaced per eta x r"). Disc 0 is at x = r_0.
+// j+1 is eta_j * mean_radius (thesis §5.4.4: "spaced per eta x r"). Disc 0, where the moving
+// disc starts on top, is the tallest the distribution allows, mean_radius + 3 radius_sd, so
+// that a disc placed on its top is clear of disc 1 whatever disc 1 is; it sits at x = r_0.
 // Draws come from GSL's MT19937 seeded with `seed` (gsl_ran_gaussian, the Box-Muller polar
-// method): radius, then gap, disc after disc, so a surface is the same on every run and
-// build, and a longer row extends a shorter one with the same seed.
+// method): radius (from disc 1 on), then gap, disc after disc, so a surface is the same on every
+// run and build, and a longer row extends a shorter one with the same seed.
 #pragma once
 
 #include "oracles/asperity/model.hpp"

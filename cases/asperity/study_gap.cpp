@@ -298,10 +298,10 @@ Study asperity_gap(const StudyOptions& options) {
         fmt(rho_mean_o) +
         "): at one radius a wider gap lowers the mean height and shortens the travel, "
         "at one gap a larger radius raises it and shortens it too, as the thesis observes. The "
-        "variance orders them nearly as well as gamma^c. The actual angles of the first contacts "
-        "equal gamma^c to within " +
+        "variance orders them nearly as well as gamma^c. A surface's mean actual angle of first "
+        "contact differs from gamma^c by at most " +
         fmt(worst_mean_angle_gap * degrees) +
-        " degrees on average per surface (hard disc; table column mean_actual_angle): on an even "
+        " degrees (hard disc; table column mean_actual_angle): on an even "
         "surface every new base disc is hit from the valley, as §5.4.5 assumes. The DEM at the "
         "thesis stiffness crosses fewer valleys than the hard disc where the hard disc crosses "
         "many (its dashpot works through the sustained contacts of every valley); the "

@@ -112,14 +112,14 @@ Study asperity_thesis_comparison(const StudyOptions&) {
             "valleys " + std::to_string(dem_valleys[0]) + " and " + std::to_string(dem_valleys[1]));
     s.check("oracle mean deceleration within a factor 2 of the thesis's 0.25 m/s per m",
             grad_o > 0.125 && grad_o < 0.5, fmt(grad_o) + " m/s per m");
-    s.discussion = "The oracle reproduces the thesis's rest valley (" +
-                   std::to_string(thesis_rest_valley) +
-                   ") for beta_n = 0.1 and 0.9; the DEM at the thesis stiffness rests in valley " +
-                   std::to_string(dem_valleys[0]) + " for beta_n = 0.1 and " +
-                   std::to_string(dem_valleys[1]) + " for 0.9 (" + std::to_string(d.rest_valley) +
-                   " for 0.5): its travel depends on beta_n, the hard disc's does not (study "
-                   "asperity.damping). The strain energy after 0.5 m is " + fmt(after / max_strain) +
-                   " of its maximum, not nearly zero as the thesis reads Fig. 5-10.";
+    s.discussion =
+        "The oracle reproduces the thesis's rest valley (" + std::to_string(thesis_rest_valley) +
+        ") for beta_n = 0.1 and 0.9; the DEM at the thesis stiffness rests in valley " +
+        std::to_string(dem_valleys[0]) + " for beta_n = 0.1 and " + std::to_string(dem_valleys[1]) +
+        " for 0.9 (" + std::to_string(d.rest_valley) +
+        " for 0.5): its travel depends on beta_n, the hard disc's does not (study "
+        "asperity.damping). The strain energy after 0.5 m is " +
+        fmt(after / max_strain) + " of its maximum, not nearly zero as the thesis reads Fig. 5-10.";
     s.tables = {std::move(t)};
     return s;
 }
