@@ -32,11 +32,6 @@ namespace {
 
 constexpr double degrees = 180.0 / std::numbers::pi;
 
-struct GapRun {
-    AsperitySetup setup;
-    AsperityMeasurement dem, oracle;
-};
-
 } // namespace
 
 Study asperity_gap(const StudyOptions& options) {
@@ -70,23 +65,18 @@ Study asperity_gap(const StudyOptions& options) {
         radii = {0.04, 0.07};
         gaps = {0.0, 0.5, 1.0};
     }
-    std::vector<GapRun> runs;
+    std::vector<SurfaceRun> runs;
     for (double rb : radii)
         for (double eta : gaps)
             runs.push_back({asperity_setup(with(
                                 {{"base_radius", rb}, {"gap_ratio", eta}, {"base_count", 60.0}})),
                             {},
                             {}});
-    Progress progress("asperity gap study (" + std::to_string(runs.size()) + " surfaces)",
-                      double(runs.size()), "surfaces", 1);
-    std::mutex progress_mutex;
-    int done = 0;
-    parallel_runs(runs.size(), [&](std::size_t i) {
-        runs[i].dem = dem(runs[i].setup);
-        runs[i].oracle = oracle_for(runs[i].setup);
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress.tick(double(++done));
-    });
+    parallel_runs_with_progress("asperity gap study (" + std::to_string(runs.size()) + " surfaces)",
+                                "surfaces", runs.size(), [&](std::size_t i) {
+                                    runs[i].dem = dem(runs[i].setup);
+                                    runs[i].oracle = oracle_for(runs[i].setup);
+                                });
 
     Table t;
     t.name = "asperity_gap";
@@ -109,7 +99,7 @@ Study asperity_gap(const StudyOptions& options) {
     int farther = 0, off_surface = 0;
     double worst_mean_angle_gap = 0.0; // max |mean actual angle - gamma^c|, hard disc [rad]
     std::vector<double> mean_h, var_h, angle, travel_o, travel_d;
-    for (const GapRun& r : runs) {
+    for (const SurfaceRun& r : runs) {
         const AsperitySetup& su = r.setup;
         const oracle::ProfileStatistics exact = oracle::profile_statistics(su.surface);
         const oracle::ProfileStatistics quad = oracle::profile_statistics_by_quadrature(su.surface);
@@ -210,7 +200,7 @@ Study asperity_gap(const StudyOptions& options) {
     };
     const int inversions_o = inversions(false), inversions_d = inversions(true);
     std::vector<double> valley_o, valley_d;
-    for (const GapRun& r : runs) {
+    for (const SurfaceRun& r : runs) {
         valley_o.push_back(double(r.oracle.rest_valley));
         valley_d.push_back(double(r.dem.rest_valley));
     }

@@ -45,11 +45,6 @@ Settings mixed_settings(unsigned long seed) {
             {"seed", double(seed)}};
 }
 
-struct MixedRun {
-    AsperitySetup setup;
-    AsperityMeasurement dem, oracle;
-};
-
 // The oracle without trajectory samples (the rest and the collision record are what this study
 // reads), at its default rtol 1e-10: at 1e-8 a first contact on these surfaces can lie 1e-6 m
 // inside the previous base disc (300 times the touch tolerance, a sliding segment's error),
@@ -114,7 +109,7 @@ Study asperity_mixed(const StudyOptions& options) {
         "closer on average (the overlap and the dashpot's work in sustained contacts shrink as "
         "G^(-2/5)): the disagreement is the finite stiffness, not the geometry.";
     const unsigned long surfaces = options.quick ? 24 : 250;
-    std::vector<MixedRun> runs;
+    std::vector<SurfaceRun> runs;
     for (unsigned long seed = 1; seed <= surfaces; ++seed)
         runs.push_back({asperity_setup(with(mixed_settings(seed))), {}, {}});
     {
@@ -124,22 +119,12 @@ Study asperity_mixed(const StudyOptions& options) {
                     again.surface.radius == runs[0].setup.surface.radius,
                 "seed 1 drawn twice: " + std::to_string(again.surface.size()) + " base discs");
     }
-    std::mutex progress_mutex;
-    const auto pass = [&](const char* what, auto&& run_one) {
-        Progress progress(std::string("asperity mixed surfaces, ") + what, double(runs.size()),
-                          "surfaces", 1);
-        int done = 0;
-        const auto t0 = std::chrono::steady_clock::now();
-        parallel_runs(runs.size(), [&](std::size_t i) {
-            run_one(runs[i]);
-            std::lock_guard<std::mutex> lock(progress_mutex);
-            progress.tick(double(++done));
-        });
-        return seconds_since(t0);
-    };
-    const double oracle_seconds =
-        pass("oracle", [](MixedRun& r) { r.oracle = oracle_record(r.setup); });
-    const double dem_seconds = pass("DEM", [](MixedRun& r) { r.dem = dem(r.setup); });
+    const double oracle_seconds = parallel_runs_with_progress(
+        "asperity mixed surfaces, oracle", "surfaces", runs.size(),
+        [&](std::size_t i) { runs[i].oracle = oracle_record(runs[i].setup); });
+    const double dem_seconds =
+        parallel_runs_with_progress("asperity mixed surfaces, DEM", "surfaces", runs.size(),
+                                    [&](std::size_t i) { runs[i].dem = dem(runs[i].setup); });
 
     Table t;
     t.name = "asperity_mixed_surfaces";
@@ -169,7 +154,7 @@ Study asperity_mixed(const StudyOptions& options) {
     std::vector<int> at_o, at_d;
     std::vector<std::size_t> disagree;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-        const MixedRun& r = runs[i];
+        const SurfaceRun& r = runs[i];
         // The oracle touches a support within 100 rtol R (oracles/asperity/event_driven.cpp);
         // the DEM's discs overlap by up to the peak Hertz overlap of its hardest impact.
         const AsperitySetup& su = r.setup;
@@ -256,7 +241,7 @@ Study asperity_mixed(const StudyOptions& options) {
     st.columns = {"seed", "rest_valley_oracle", "rest_valley_dem_G1e11", "rest_valley_dem_G1e13",
                   "dem_G1e13_wall_s"};
     const std::size_t stiff_count = std::min<std::size_t>(disagree.size(), options.quick ? 2 : 8);
-    std::vector<MixedRun> stiff(stiff_count);
+    std::vector<SurfaceRun> stiff(stiff_count);
     for (std::size_t k = 0; k < stiff_count; ++k) {
         Settings settings = mixed_settings(runs[disagree[k]].setup.seed);
         settings.push_back({"shear_modulus", 1e13});
@@ -265,7 +250,7 @@ Study asperity_mixed(const StudyOptions& options) {
     parallel_runs(stiff.size(), [&](std::size_t k) { stiff[k].dem = dem(stiff[k].setup); });
     double off_soft = 0.0, off_stiff = 0.0;
     for (std::size_t k = 0; k < stiff_count; ++k) {
-        const MixedRun& r = runs[disagree[k]];
+        const SurfaceRun& r = runs[disagree[k]];
         st.add_row({(long long)r.setup.seed, (long long)r.oracle.rest_valley,
                     (long long)r.dem.rest_valley, (long long)stiff[k].dem.rest_valley,
                     stiff[k].dem.wall_seconds});

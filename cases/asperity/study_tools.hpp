@@ -43,6 +43,12 @@ AsperityMeasurement dem(const AsperitySetup& s, double end_time = 0.0);
 /// The hard-disc oracle of a set-up, sampled at the DEM's instants.
 AsperityMeasurement oracle_for(const AsperitySetup& s, double chatter = 1e-5, double rtol = 1e-10);
 
+/// One surface of a sweep: its set-up and the two engines' travels on it.
+struct SurfaceRun {
+    AsperitySetup setup;
+    AsperityMeasurement dem, oracle;
+};
+
 /// The window used for trajectory errors: 1 s covers the first five base discs at 0.5 m/s,
 /// before the DEM's and the oracle's rest valleys part (study 1 shows where they do).
 constexpr double trajectory_window = 1.0; // [s]

@@ -6,11 +6,15 @@
 // inputs before, on the calling thread).
 #pragma once
 
+#include "cases/framework/progress.hpp"
+
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -45,6 +49,23 @@ template <class Run> void parallel_runs(std::size_t n, Run&& run) {
     for (auto& t : pool)
         t.join();
     if (failure) std::rethrow_exception(failure);
+}
+
+/// parallel_runs with a progress line (`what`, counted in `unit`) as runs finish; returns the
+/// wall time [s].
+template <class Run>
+double parallel_runs_with_progress(const std::string& what, const std::string& unit, std::size_t n,
+                                   Run&& run) {
+    Progress progress(what, double(n), unit, 1);
+    std::mutex progress_mutex;
+    std::size_t done = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    parallel_runs(n, [&](std::size_t i) {
+        run(i);
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress.tick(double(++done));
+    });
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 } // namespace demefg::cases
