@@ -19,6 +19,7 @@
 #include "dem/solver.hpp"
 #include "oracles/exact_geometry/clump_area.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -169,4 +170,58 @@ BOOST_AUTO_TEST_CASE(
     options.global_damping = 0.1;
     rejects([&] { dem::Solver<2, Frictionless>(scene, Frictionless{}, options); },
             {"global_damping = 0.1", "not supported", "clumps"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rotation held fixed (Scene::hold_clump_rotation; thesis §5.4.8 "rolling was restricted"). A
+// dumbbell falls on a rigid plane tilted so that only its lower member touches it: the normal
+// force's line misses the centre of mass, so a free clump turns (its torque is the force times
+// a lever arm of the member offset, nonzero once the contact is open), and one held fixed does
+// not: omega and theta stay exactly 0 (the kick is skipped, not cancelled). The ledger of the
+// held clump balances to the same order as the free one's: the constraint does no work.
+BOOST_AUTO_TEST_CASE(
+    a_clump_held_fixed_in_rotation_keeps_omega_zero_when_hit_off_centre,
+    *boost::unit_test::description(
+        "a dumbbell hitting a plane with one member off its centre's vertical turns when free "
+        "(|omega| > 0.1 rad/s after the impact) and keeps omega = theta = 0 exactly with "
+        "hold_clump_rotation, its ledger balancing within 1e-3 of the impact energy; an index "
+        "that names no clump is refused.")) {
+    const auto run = [](bool hold, double& omega, double& theta, double& balance) {
+        dem::Scene<2> scene;
+        scene.gravity = Vec<2>(0.0, -9.81);
+        scene.materials = {elastic(1e6, 0.1)};
+        // Members at x = 0 and x = 0.15 (radius 0.1): the left one 0.05 m lower, so it meets
+        // the plane y = 0 first, 0.075 m to the left of the centre of mass.
+        const std::vector<dem::ClumpMember> members{{Vec<2>(0.0, 0.12), 0.1},
+                                                    {Vec<2>(0.15, 0.17), 0.1}};
+        scene.add_clump(members, 1000.0, Vec<2>(0.0, -1.0), 0.0, 0);
+        if (hold) scene.hold_clump_rotation(0);
+        scene.add_plane(Vec<2>::Zero(), Vec<2>(0.0, 1.0));
+        dem::SolverOptions options;
+        options.dt = 1e-5;
+        dem::Solver<2, Frictionless> solver(scene, Frictionless{}, options);
+        double e0 = 0.0, worst = 0.0;
+        for (int n = 0; n < 20000; ++n) { // 0.2 s: the impact (~5 ms) and after
+            solver.step();
+            if (n == 0) e0 = solver.energy().total();
+            worst = std::max(worst, std::abs(solver.energy().total() - e0));
+            if (hold && (scene.clumps.angular_velocity[0] != 0.0 || scene.clumps.angle[0] != 0.0))
+                break;
+        }
+        omega = scene.clumps.angular_velocity[0];
+        theta = scene.clumps.angle[0];
+        balance = worst / (0.5 * scene.clumps.mass[0] * 1.0);
+    };
+    double omega = 0, theta = 0, balance = 0;
+    run(false, omega, theta, balance);
+    BOOST_TEST(std::abs(omega) > 0.1); // it turns: the lever arm is 0.075 m
+    // First-order dashpot lag in dt: omega dt ~ 3e-2 at k = 1e6 and M ~ 60 kg/m gives a
+    // balance error of the order 1e-4 of the impact energy; 1e-3 leaves a factor of ten.
+    BOOST_TEST(balance <= 1e-3);
+    run(true, omega, theta, balance);
+    BOOST_TEST(omega == 0.0);
+    BOOST_TEST(theta == 0.0);
+    BOOST_TEST(balance <= 1e-3);
+    dem::Scene<2> scene;
+    rejects([&] { scene.hold_clump_rotation(0); }, {"clump 0", "outside"});
 }

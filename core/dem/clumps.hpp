@@ -38,6 +38,10 @@ template <int D> struct Clumps {
     /// contact of the clump has a lever arm <= rho, so the factor is a lower bound of its
     /// tangential mass (a conservative, i.e. smaller, stable step).
     std::vector<double> tangential_factor;
+    /// 1: the clump's rotation is held fixed (Scene::hold_clump_rotation): it translates only,
+    /// its torque is ignored and omega = theta = 0 throughout. The constraint's reaction is a
+    /// torque at omega = 0, so it does no work and the ledger balances without a term for it.
+    std::vector<char> rotation_fixed;
     std::vector<Vec<D>> force;     ///< resultant of the members' contact forces [N]
     std::vector<Spin<D>> torque;   ///< about X [N m]
     std::vector<int> first;        ///< first member's particle index (members are consecutive)

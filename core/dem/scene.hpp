@@ -105,7 +105,29 @@ template <int D> struct Scene {
                 particles.clump[k] = index;
             }
             c.tangential_factor.push_back(inertia / (inertia + mass * reach * reach));
+            c.rotation_fixed.push_back(0);
             return std::size_t(index);
+        }
+    }
+
+    /// Hold clump `index`'s rotation fixed (thesis §5.4.8, "rolling was restricted"): from
+    /// now on it translates only (torque ignored, omega = 0, theta stays as it is, 0 for a
+    /// clump not yet run). Its angular velocity and its members' spins are set to 0 and their
+    /// velocities to the clump's V; its tangential stability factor becomes 1 (no rotation:
+    /// the tangential mass is M). Call before the solver is built. Throws std::out_of_range
+    /// for an index that names no clump.
+    void hold_clump_rotation(std::size_t index) {
+        auto& c = clumps;
+        if (index >= c.size())
+            throw std::invalid_argument("hold_clump_rotation: clump " + std::to_string(index) +
+                                        " outside [0, " + std::to_string(c.size()) + ")");
+        c.rotation_fixed[index] = 1;
+        c.angular_velocity[index] = zero_spin<D>();
+        c.tangential_factor[index] = 1.0;
+        const std::size_t first = std::size_t(c.first[index]);
+        for (std::size_t k = first; k < first + std::size_t(c.count[index]); ++k) {
+            particles.velocity[k] = c.velocity[index];
+            particles.angular_velocity[k] = zero_spin<D>();
         }
     }
 };

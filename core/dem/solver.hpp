@@ -34,7 +34,10 @@
 // runs exactly the loop it ran before (no clump test inside it). Pairs of members of one
 // clump are dropped from the broad phase's list when it is built. The ledger books kinetic,
 // rotational and potential energy per clump, and each contact's powers from the members'
-// velocities at the integer level, v_k^n = V^n + omega^n x (x_k^n - X^n).
+// velocities at the integer level, v_k^n = V^n + omega^n x (x_k^n - X^n). A clump whose
+// rotation is held fixed (Clumps::rotation_fixed) skips its omega kick: omega stays 0 and
+// theta unchanged, the torque is ignored (the constraint's reaction does no work at omega =
+// 0, so the ledger needs no term for it).
 // Contact detection: the broad phase (geometry/broad_phase.hpp) lists the particle pairs within
 // a Verlet skin, and the solver lists the particle-wall pairs within the same skin (by each
 // wall's distance); both lists are rebuilt only when some particle or wall has moved more
@@ -308,7 +311,7 @@ template <int D, class Model> class Solver {
             const double h = 0.5 * options_.dt;
             for (std::size_t b = 0; b < c.size(); ++b) {
                 c.velocity[b] -= h * (c.force[b] / c.mass[b] + scene_.gravity);
-                c.angular_velocity[b] -= h * c.torque[b] / c.inertia[b];
+                if (!c.rotation_fixed[b]) c.angular_velocity[b] -= h * c.torque[b] / c.inertia[b];
             }
             place_members();
         }
@@ -331,7 +334,7 @@ template <int D, class Model> class Solver {
                 const Vec<D> v_old = c.velocity[b];
                 const double w_old = c.angular_velocity[b];
                 c.velocity[b] += dt * (c.force[b] / c.mass[b] + scene_.gravity);
-                c.angular_velocity[b] += dt * c.torque[b] / c.inertia[b];
+                if (!c.rotation_fixed[b]) c.angular_velocity[b] += dt * c.torque[b] / c.inertia[b];
                 if (!options_.track_energy) continue;
                 const Vec<D> v_mid = 0.5 * (v_old + c.velocity[b]);
                 const double w_mid = 0.5 * (w_old + c.angular_velocity[b]);
@@ -370,16 +373,20 @@ template <int D, class Model> class Solver {
     /// contact of a clump member the smaller of it and the clumps' (Clumps::tangential_factor:
     /// with each side's factor f_i a lower bound of its tangential mass over its mass, the
     /// smallest f times m_c bounds the pair's 1/(1/(f_1 m_1) + 1/(f_2 m_2)) from below).
+    /// A member of a clump whose rotation is held fixed counts with its clump's factor alone
+    /// (1: it cannot turn, its tangential mass is M), not with the free disc's.
     double tangential_factor(const contact_type& c) const {
-        double f = tangential_mass_factor<D>();
-        if (!has_clumps_) return f;
+        const double disc = tangential_mass_factor<D>();
+        if (!has_clumps_) return disc;
         const auto& p = scene_.particles;
-        const int a = p.clump[std::size_t(c.particle)];
-        if (a >= 0) f = std::min(f, scene_.clumps.tangential_factor[std::size_t(a)]);
-        if (c.kind == PartnerKind::particle) {
-            const int b = p.clump[std::size_t(c.partner)];
-            if (b >= 0) f = std::min(f, scene_.clumps.tangential_factor[std::size_t(b)]);
-        }
+        const auto& clumps = scene_.clumps;
+        const auto side = [&](int clump) {
+            if (clump < 0) return disc;
+            const double g = clumps.tangential_factor[std::size_t(clump)];
+            return clumps.rotation_fixed[std::size_t(clump)] ? g : std::min(disc, g);
+        };
+        double f = side(p.clump[std::size_t(c.particle)]);
+        if (c.kind == PartnerKind::particle) f = std::min(f, side(p.clump[std::size_t(c.partner)]));
         return f;
     }
 
