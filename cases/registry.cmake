@@ -14,6 +14,8 @@ demefg_case(restitution
   "bead dropped on a rigid base: restitution vs damping ratio (thesis §4.2.2, Fig. 4-5)")
 demefg_case(asperity
   "disc travelling on an asperity surface: DEM against the event-driven hard-disc oracle (thesis §5.3, Fig. 5-7 to 5-10)")
+demefg_case(asperity-clumps
+  "clumps travelling on base clumps: asperities with sub-asperities, rotation held fixed or free (thesis §5.4.8, Fig. 5-20 to 5-23)")
 demefg_case(incline
   "sphere or disc on a plane with friction: rolls or slides down an incline, rolls to rest under rolling resistance (thesis §2.2, §4.2.3)")
 demefg_case(nine-disc
@@ -94,6 +96,11 @@ demefg_study(asperity.restitution_mapping
   LABELS verification)
 demefg_study(asperity.overlap_convergence
   "DEM against the hard disc as G grows; dt convergence" LABELS verification)
+
+# Asperities with sub-asperities, clumps (thesis §5.4.8, Fig. 5-20 to 5-23): cases/asperity_clumps/
+demefg_study(asperity.clumps
+  "models A1A2, A1B2, B1B2, C1B2 with rotation fixed and free: v_x, dissipation and omega against distance, A1A2 against the hard disc (Fig. 5-20 to 5-23)"
+  LABELS verification)
 
 # One body on a plane with friction and rolling resistance: cases/incline/
 demefg_study(incline.regimes
