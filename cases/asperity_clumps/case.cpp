@@ -26,7 +26,7 @@
 //   lets it turn (Fig. 5-23); start=peak puts the body on top of base body 1, touching (the
 //   `asperity` start), start=trough at rest height in valley 1, touching both base bodies
 //   with no overlap ("placed in the trough of interest to stand still"; the static overlap
-//   under the weight, ~3e-5 m, is left to the first steps).
+//   under the weight, (M g / 2 / k_H)^(2/3) ~ 2e-5 m, is left to the first steps).
 // DEM (kernel): the moving body is a kernel clump (Scene::add_clump; hold_clump_rotation for
 //   rotation=fixed), also for type A (a one-member clump). A base body of type B or C is fixed:
 //   it is built as its member discs added as fixed particles -- fixed bodies are never
@@ -267,9 +267,23 @@ ClumpTravelSetup asperity_clumps_setup(const Parameters& p) {
     const double lowest = touching_height(moving, base, s.base_radius + 0.5 * s.spacing);
     const double moving_reach =
         s.radius * (1.0 + (s.moving == ClumpType::A ? 0.0 : sub_ratio(s.moving, s.shapes)));
-    if (!(lowest > moving_reach))
-        p.reject("gap_ratio", "the gaps through which the moving body cannot reach the substrate",
-                 "here it would touch the substrate in a valley: the `asperity` case's pockets");
+    if (!(lowest > moving_reach)) {
+        // The largest gap_ratio that keeps the body off the substrate, by bisection (the valley
+        // height falls as the gap widens).
+        double ok = 0.0, bad = s.gap_ratio;
+        for (int k = 0; k < 60; ++k) {
+            const double mid = 0.5 * (ok + bad);
+            ClumpTravelSetup t = s;
+            t.gap_ratio = mid;
+            t.spacing = (2.0 + mid) * s.base_radius;
+            const double y =
+                touching_height(moving, base_members(t, 3), s.base_radius + 0.5 * t.spacing);
+            (y > moving_reach ? ok : bad) = mid;
+        }
+        p.reject("gap_ratio", "[0, " + format_number(ok) + "]",
+                 "wider, the moving body reaches the substrate in a valley: the `asperity` "
+                 "case's pockets");
+    }
 
     // The hardest impact: v0 plus the fall from the start height to the substrate, at the
     // stiffest member pair (the largest R~), with the clump's smallest normal effective mass.

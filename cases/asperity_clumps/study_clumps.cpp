@@ -144,7 +144,8 @@ Study asperity_clumps(const StudyOptions&) {
     outline.columns = {"clump", "x [m]", "y [m]"};
     Figure fig20;
     fig20.name = "asperity_clumps_fig_5_20";
-    fig20.title = "Clumps A, B, C (moving size, core radius 0.3 m): the union's boundary";
+    fig20.title = "Clumps A, B, C (moving size, core radius 0.3 m): the union's boundary (x and y "
+                  "not to one scale)";
     fig20.xlabel = "x [m]";
     fig20.ylabel = "y [m]";
     const double R = models.front().setup.radius;
