@@ -85,14 +85,16 @@ Study asperity_clumps(const StudyOptions&) {
         "vx_oracle over the first second <= 5 % of v0 (the DEM's overlap and contact time, "
         "~(m v_n^2/k_H)^(2/5) = 0.1 mm and 3 ms per impact, shift the saw-tooth by a few percent "
         "of a period), and the DEM rests no farther than the oracle (it adds dashpot work in "
-        "sustained contacts). The A1A2 clump run against the plain asperity run (the same dt): "
-        "the same rest valley and max |dx| <= 1e-6 m (the one-member clump's mass is density x "
-        "the union's area, pi r^2 to a few ulps, and its member sits at X + b with |b| a few "
-        "ulps of r: the trajectories part by round-off, amplified by the impacts). Ledger of "
-        "every run: max |E_t(t) - E_t(0)| <= 1e-3 E_k(0) at dt_fraction 0.05, the bound of "
-        "asperity.energy at the same fraction (the lagged dashpot makes the balance error first "
-        "order in dt; that study measures the order); the fixed-rotation runs keep omega = 0 "
-        "exactly.";
+        "sustained contacts); the same from the trough against the hard disc from the trough. "
+        "The A1A2 clump run against the plain asperity run (the same dt): the same rest valley, "
+        "rest x within 1e-6 m (a static overlap is 2e-5 m), and trajectories no farther apart "
+        "than 10 x those of the plain run and the plain run with its density 2 ulps higher (the "
+        "one-member clump's mass, density x the union's area, is rho pi r^2 to an ulp or two: "
+        "the impacts amplify a difference of that size to tens of micrometres). Ledger of every "
+        "run: max |E_t(t) - E_t(0)| <= 1e-3 E_k(0) at dt_fraction 0.05, the bound of "
+        "asperity.energy at the same fraction; the lagged dashpot makes the balance error at "
+        "worst first order in dt, so it must fall at order >= 0.8 when dt halves (B1B2 free). "
+        "The fixed-rotation runs keep omega = 0 exactly.";
 
     const double v0 = 0.5;
     // The plain asperity DEM run and the oracle at the asperity defaults; the A1A2 clump run
@@ -128,6 +130,13 @@ Study asperity_clumps(const StudyOptions&) {
              {"initial_velocity", 1.0}});
     add("A1B2 fixed trough 1.0",
         {{"base_clump", "B"}, {"start", "trough"}, {"initial_velocity", 1.0}});
+    // The ledger's convergence in dt: B1B2 free at half the default dt_fraction.
+    add("B1B2 free trough dt/2", {{"moving_clump", "B"},
+                                  {"base_clump", "B"},
+                                  {"rotation", "free"},
+                                  {"start", "trough"},
+                                  {"dt_fraction", 0.025},
+                                  {"max_particle_steps", 1e11}});
     const auto model = [&](const std::string& name) -> const Model& {
         return *std::find_if(models.begin(), models.end(),
                              [&](const Model& m) { return m.name == name; });
@@ -228,7 +237,7 @@ Study asperity_clumps(const StudyOptions&) {
         const double x0 = r.samples.front().x;
         for (const auto& smp : r.samples)
             curves.add_row({m.name, smp.x - x0, smp.vx, smp.dissipated, smp.omega});
-        if (m.setup.initial_velocity != v0) continue;
+        if (m.setup.initial_velocity != v0 || m.name.ends_with("dt/2")) continue;
         if (fixed) {
             fig21.curves.push_back({curves.name, "distance [m]", "horizontal_velocity [m/s]",
                                     m.name, "lines", "series", m.name});
@@ -245,6 +254,16 @@ Study asperity_clumps(const StudyOptions&) {
             std::to_string(models.size()) + " runs");
     s.check("ledger balance <= 1e-3 of E_k(0) in every run", worst_balance <= 1e-3,
             "largest " + fmt(worst_balance) + " (" + worst_model + ")");
+    const double balance_full = model("B1B2 free trough").run.energy_balance_error;
+    const double balance_half = model("B1B2 free trough dt/2").run.energy_balance_error;
+    const double balance_order = std::log2(balance_full / balance_half);
+    s.check("ledger balance error falls with dt at order >= 0.8 (B1B2 free, dt_fraction 0.05 and "
+            "0.025; the bound of asperity.energy)",
+            balance_order >= 0.8,
+            "order " + fmt(balance_order) + " (" + fmt(balance_full) + " -> " + fmt(balance_half) +
+                " of E_k(0)); travel " +
+                fmt(model("B1B2 free trough").run.travel_distance, "%.9g") + " -> " +
+                fmt(model("B1B2 free trough dt/2").run.travel_distance, "%.9g") + " m");
     s.check("rotation held fixed: omega = 0 exactly at every step of the fixed runs", fixed_still,
             fixed_still ? "max |omega| = 0" : "a fixed run turned");
 
