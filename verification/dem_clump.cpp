@@ -3,6 +3,7 @@
 //  - add_clump's bookkeeping: the clump's mass and inertia are density x thickness x the
 //    union's, each member carries the clump's mass and index and its rigid velocity;
 //  - free flight: momentum, angular momentum and energy kept to round-off, members rigid;
+//  - rotation held fixed (hold_clump_rotation): omega = theta = 0 under an off-centre impact;
 //  - bad inputs refused with a message naming the parameter.
 // The comparisons with oracles, whose numbers the report shows, are studies:
 // dem.clump_mass (mass properties against the exact union, cases/kernel/dem/
@@ -215,8 +216,9 @@ BOOST_AUTO_TEST_CASE(
     double omega = 0, theta = 0, balance = 0;
     run(false, omega, theta, balance);
     BOOST_TEST(std::abs(omega) > 0.1); // it turns: the lever arm is 0.075 m
-    // First-order dashpot lag in dt: omega dt ~ 3e-2 at k = 1e6 and M ~ 60 kg/m gives a
-    // balance error of the order 1e-4 of the impact energy; 1e-3 leaves a factor of ten.
+    // The lagged dashpot's ledger error is first order in dt, of the order zeta omega dt =
+    // 0.1 x sqrt(1e6 / 60) x 1e-5 = 1.3e-4 of the impact energy (M = 59 kg/m); 1e-3 leaves a
+    // factor of seven.
     BOOST_TEST(balance <= 1e-3);
     run(true, omega, theta, balance);
     BOOST_TEST(omega == 0.0);
