@@ -235,12 +235,12 @@ Study asperity_mixed(const StudyOptions& options) {
                    (long long)n_d, n_d ? double(k_d) / n_d : std::nan("")});
     }
 
-    // The cause of the disagreements: the disagreeing surfaces (up to 8) at 100 x G.
+    // The cause of the disagreements: the first disagreeing surfaces (4; 2 quick) at 100 x G.
     Table st;
     st.name = "asperity_mixed_stiffer";
     st.columns = {"seed", "rest_valley_oracle", "rest_valley_dem_G1e11", "rest_valley_dem_G1e13",
                   "dem_G1e13_wall_s"};
-    const std::size_t stiff_count = std::min<std::size_t>(disagree.size(), options.quick ? 2 : 8);
+    const std::size_t stiff_count = std::min<std::size_t>(disagree.size(), options.quick ? 2 : 4);
     std::vector<SurfaceRun> stiff(stiff_count);
     for (std::size_t k = 0; k < stiff_count; ++k) {
         Settings settings = mixed_settings(runs[disagree[k]].setup.seed);

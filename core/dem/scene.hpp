@@ -114,8 +114,8 @@ template <int D> struct Scene {
     /// now on it translates only (torque ignored, omega = 0, theta stays as it is, 0 for a
     /// clump not yet run). Its angular velocity and its members' spins are set to 0 and their
     /// velocities to the clump's V; its tangential stability factor becomes 1 (no rotation:
-    /// the tangential mass is M). Call before the solver is built. Throws std::out_of_range
-    /// for an index that names no clump.
+    /// the tangential mass is M). Call before the solver is built. Throws
+    /// (std::invalid_argument) for an index that names no clump.
     void hold_clump_rotation(std::size_t index) {
         auto& c = clumps;
         if (index >= c.size())
