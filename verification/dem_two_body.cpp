@@ -12,7 +12,8 @@
 // the contact begins and ends between steps, so the duration is within 2 dt (plus the band's
 // fraction of T_c). The oblique
 // impact adds the turn of the line of centres during contact, theta ~ v_t T_c/(r1 + r2), which
-// the one-dimensional ODE leaves out: its effect on e is at most theta v_t/v_n.
+// the one-dimensional ODE leaves out: the centripetal v_t^2/(r1 + r2) over T_c changes the
+// normal speed by about theta v_t, so e by theta v_t/v_n; the band takes twice that.
 #define BOOST_TEST_MODULE dem_two_body
 #include <boost/test/unit_test.hpp>
 
@@ -104,7 +105,7 @@ void compare(const TwoBodyOutcome& kernel, const oracle::ContactOdeInput& input,
     const double e = ode.restitution_coefficient;
     const double first_order = band_zeta * omega * dt * (1.0 + e) + (omega * dt) * (omega * dt);
     const double theta = kernel.tangential_speed * ode.contact_duration / (r1 + r2);
-    const double oblique = theta * kernel.tangential_speed / kernel.normal_speed;
+    const double oblique = 2.0 * theta * kernel.tangential_speed / kernel.normal_speed;
     const double band = first_order + oblique;
     BOOST_TEST_MESSAGE(what << ": e = " << kernel.restitution << " (ODE " << e << ", |error| "
                             << std::abs(kernel.restitution - e) << ", band " << band << "); T_c = "
@@ -137,7 +138,7 @@ std::pair<Material, Material> linear_pair(double k, double zeta_a, double zeta_b
 
 BOOST_AUTO_TEST_SUITE(two_moving_bodies)
 
-constexpr double stiffness = 2e5; // [N/m]: T_c ~ 0.5 ms, peak overlap ~ 1e-5 m (2e-3 r1)
+constexpr double stiffness = 2e7; // [N/m]: T_c ~ 25 us, peak overlap ~ 1.5e-5 m (3e-3 r1)
 
 BOOST_AUTO_TEST_CASE(
     viscous_head_on_gives_the_reduced_mass_restitution,

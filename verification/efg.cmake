@@ -10,3 +10,6 @@ demefg_add_test(efg_load_vectors SOURCES efg_load_vectors.cpp LABELS unit LIBS d
 demefg_add_test(efg_tip_mass_oracle SOURCES efg_tip_mass_oracle.cpp LABELS unit LIBS demefg_oracles)
 demefg_add_test(efg_oracles SOURCES efg_oracles.cpp LABELS unit LIBS demefg_oracles)
 demefg_add_test(efg_bad_input SOURCES efg_bad_input.cpp LABELS stress LIBS demefg_cases)
+# The raw-coordinate conditioning figure against a direct SVD (verification).
+demefg_add_test(efg_conditioning_svd SOURCES efg_conditioning_svd.cpp LABELS verification
+                LIBS demefg_core)

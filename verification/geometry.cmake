@@ -14,3 +14,6 @@ target_include_directories(bench_broad_phase PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_broad_phase COMMAND bench_broad_phase)
 set_tests_properties(bench_broad_phase PROPERTIES LABELS bench TIMEOUT 600)
 set_property(GLOBAL APPEND PROPERTY DEMEFG_BENCHMARKS bench_broad_phase) # for `demefg bench`
+# Sliver triangles and near-degenerate segments against CGAL (geometry, verification).
+demefg_add_test(geometry_sliver SOURCES ${_geo_dir}/geometry_sliver.cpp
+                LABELS geometry verification LIBS demefg_core demefg_exact_geometry)

@@ -206,8 +206,8 @@ def parse_ctest(text):
     """The failing and the timed-out tests of a ctest log."""
     failed, timed_out = [], []
     for line in text.splitlines():
-        m = re.match(r"\s*\d+/\d+ Test\s+#\d+: (\S+) \.+\*+(.*?)\s+[\d.]+ sec", line)
-        if not m:
+        m = re.match(r"\s*\d+/\d+ Test\s+#\d+: (\S+) \.*(.*?)\s+[\d.]+ sec", line)
+        if not m or m.group(2).strip() == "Passed":
             continue
         (timed_out if "Timeout" in m.group(2) else failed).append(m.group(1))
     return failed, timed_out
@@ -316,6 +316,26 @@ def write_report(args, mutants, results, head, dirty, path):
            "Killing tests are all the failing tests, or the first ones when the run stopped at "
            "the first failure (`--first-kill`).", "",
            "| id | file | operator | result | killed by |", "|---|---|---|---|---|", *rows, ""]
+    if args.without:
+        new_tests = set(args.without.split(","))
+        before, unknown = [], 0
+        for m in mutants:
+            r = results.get(m["id"])
+            if "equivalent" in m or r is None or r["fingerprint"] != fingerprint(m):
+                continue
+            killers = set(r["failed"] + r["timed_out"])
+            if r["verdict"] == "survived" or (r["verdict"] in ("killed", "timeout")
+                                              and killers <= new_tests):
+                if r["first_kill"] and r["verdict"] != "survived":
+                    unknown += 1
+                else:
+                    before.append(m["id"])
+        out += ["## Before the tests added for the survivors", "",
+                f"Without {', '.join('`' + t + '`' for t in sorted(new_tests))}, "
+                f"{len(before)} of the {ran} mutants run survive (their only killing tests are "
+                f"those): {', '.join(before) or 'none'}"
+                + (f"; {unknown} killed only by them in runs stopped at the first failure are "
+                   "not counted" if unknown else "") + ".", ""]
     out += ["## Survivors", ""]
     if not survivors:
         out += ["None.", ""]
@@ -350,6 +370,9 @@ def main():
     p.add_argument("--first-kill", action="store_true",
                    help="stop a mutant's test run at its first failing test (faster)")
     p.add_argument("--labels", default="-LE bench", help="ctest label selection")
+    p.add_argument("--without", default="dem_two_body,efg_conditioning_svd",
+                   help="comma-separated tests added for earlier survivors: the report counts "
+                        "the mutants only they kill")
     p.add_argument("--timeout", type=int, default=600, help="per-test timeout [s]")
     p.add_argument("--run-timeout", type=int, default=1800,
                    help="timeout of one mutant's whole test run [s]")
