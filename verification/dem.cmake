@@ -2,3 +2,6 @@ demefg_add_test(dem_unit SOURCES dem_unit.cpp LABELS unit LIBS demefg_core demef
 # Two moving bodies of unequal mass against the reduced-mass contact ODE (verification).
 demefg_add_test(dem_two_body SOURCES dem_two_body.cpp LABELS verification
                 LIBS demefg_core demefg_oracles)
+# The no-tension clip reached by a run: a kicked resting sphere leaves in free flight.
+demefg_add_test(dem_no_tension_clip SOURCES dem_no_tension_clip.cpp LABELS verification
+                LIBS demefg_core)

@@ -370,7 +370,7 @@ def main():
     p.add_argument("--first-kill", action="store_true",
                    help="stop a mutant's test run at its first failing test (faster)")
     p.add_argument("--labels", default="-LE bench", help="ctest label selection")
-    p.add_argument("--without", default="dem_two_body,efg_conditioning_svd",
+    p.add_argument("--without", default="dem_two_body,dem_no_tension_clip,geometry_sliver,efg_conditioning_svd",
                    help="comma-separated tests added for earlier survivors: the report counts "
                         "the mutants only they kill")
     p.add_argument("--timeout", type=int, default=600, help="per-test timeout [s]")
