@@ -15,6 +15,7 @@
 #include <limits>
 
 using namespace demefg::dem;
+using demefg::Vec;
 
 BOOST_AUTO_TEST_CASE(
     a_kicked_resting_sphere_leaves_in_free_flight,

@@ -26,6 +26,7 @@
 #include <cmath>
 
 using namespace demefg::dem;
+using demefg::Vec;
 using demefg::verification::within;
 namespace oracle = demefg::oracle;
 

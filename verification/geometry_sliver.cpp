@@ -15,7 +15,7 @@
 #include <random>
 
 using namespace demefg;
-using geometry::Vec;
+using demefg::Vec;
 
 namespace {
 
