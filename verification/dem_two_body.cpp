@@ -116,6 +116,11 @@ void compare(const TwoBodyOutcome& kernel, const oracle::ContactOdeInput& input,
     // The touch and the end fall between steps (2 dt), and the lagged dashpot moves the end
     // by the first-order band's fraction of T_c.
     BOOST_TEST(within(kernel.contact_duration, ode.contact_duration, first_order, 2.0 * dt));
+    // The linear spring with zero gravity has Kawaguchi's closed form, e = exp(-zeta pi /
+    // sqrt(1 - zeta^2)), zeta = band_zeta (the viscous ratio or beta omega / 2): the kernel
+    // checks that oracle too, not only its self-tests.
+    if (in.spring == oracle::OdeSpring::linear)
+        BOOST_TEST(within(kernel.restitution, oracle::kawaguchi_restitution(band_zeta), 0.0, band));
     // Equal and opposite contact forces: the total momentum changes by round-off only
     // (a few u per step over ~1e3 steps).
     BOOST_TEST(kernel.momentum_error <= 1e-12);
