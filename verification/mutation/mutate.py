@@ -182,15 +182,27 @@ class Scratch:
         if code != 0:
             sys.exit("mutate: configuring the scratch copy failed:\n" + text[-3000:])
 
-    def compile(self):
-        code, text, seconds = run(niced(["cmake", "--build", self.build, "-j",
-                                         str(self.args.jobs)], self.args.nice),
-                                  log=self.log)
+    def targets(self):
+        """The build targets of --tests (a study test is the program study_test), or all."""
+        if not self.args.tests:
+            return []
+        names = {"study_test" if t.startswith("study.") else t
+                 for t in self.args.tests.split(",")}
+        return ["--target", *sorted(names)]
+
+    def compile(self, everything=False):
+        command = ["cmake", "--build", self.build, "-j", str(self.args.jobs)]
+        if not everything:
+            command += self.targets()
+        code, text, seconds = run(niced(command, self.args.nice), log=self.log)
         return code == 0, text, seconds
 
     def test(self):
         command = ["ctest", "--test-dir", self.build, "-j", str(self.args.jobs),
                    "--timeout", str(self.args.timeout), *self.args.labels.split()]
+        if self.args.tests:
+            command += ["-R", "^(" + "|".join(re.escape(t) for t in
+                                               self.args.tests.split(",")) + ")$"]
         if self.args.first_kill:
             command.append("--stop-on-failure")
         # The whole run's guard: a hang the per-test timeout misses still ends.
@@ -254,10 +266,12 @@ def run_mutants(args, mutants, scratch, results, results_path, head):
         finally:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(original)
-        results[m["id"]] = {
+        key = m["id"] + (" @ " + args.tests if args.tests else "")
+        results[key] = {
             "verdict": verdict, "failed": failed, "timed_out": timed_out,
             "build_seconds": round(build_seconds, 1), "test_seconds": round(test_seconds, 1),
             "git": head, "fingerprint": fingerprint(m), "first_kill": args.first_kill,
+            "scope": args.tests or "",
             "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
         }
         save_results(results_path, results)
@@ -265,14 +279,22 @@ def run_mutants(args, mutants, scratch, results, results_path, head):
         print(f"{verdict}{' by ' + killers if killers else ''} "
               f"({time.monotonic() - start:.0f} s)", flush=True)
     # Leave the scratch build matching the restored tree for the next run.
-    scratch.compile()
+    scratch.compile(everything=not args.tests)
 
 
 def write_report(args, mutants, results, head, dirty, path):
     rows, counts, current = [], {}, 0
     survivors = []
-    for m in mutants:
+    def result_of(m):
+        """The full run's result of a mutant, else a targeted one."""
         r = results.get(m["id"])
+        if r is None:
+            r = next((v for k, v in sorted(results.items()) if k.startswith(m["id"] + " @ ")),
+                     None)
+        return r
+
+    for m in mutants:
+        r = result_of(m)
         if "equivalent" in m:
             verdict, killers = "equivalent", ""
         elif r is None or r["fingerprint"] != fingerprint(m):
@@ -280,18 +302,22 @@ def write_report(args, mutants, results, head, dirty, path):
         else:
             verdict = r["verdict"]
             killers = ", ".join(r["failed"] + [t + " (timeout)" for t in r["timed_out"]])
-            current += r["git"] == head
+            if r.get("scope"):
+                verdict += " (targeted)"
+                killers = (killers or "–") + f"; only {r['scope'].replace(',', ', ')} run"
+            else:
+                current += r["git"] == head
         counts[verdict] = counts.get(verdict, 0) + 1
-        if verdict == "survived":
+        if verdict.startswith("survived"):
             survivors.append(m)
         rows.append(f"| {m['id']} | `{m['file']}` | {m['operator']} | {verdict} | "
                     f"{killers or '–'} |")
+    targeted = sum(v for k, v in counts.items() if k.endswith("(targeted)"))
     ran = sum(counts.get(v, 0) for v in ("killed", "timeout", "no-build", "survived"))
     killed = ran - counts.get("survived", 0)
     hashes = sorted({results[m["id"]]["git"] for m in mutants if m["id"] in results
                      and "equivalent" not in m})
-    seconds = sum(results[m["id"]]["build_seconds"] + results[m["id"]]["test_seconds"]
-                  for m in mutants if m["id"] in results and "equivalent" not in m)
+    seconds = sum(r["build_seconds"] + r["test_seconds"] for r in results.values())
     by_kind, by_area = {}, {}
     for m in mutants:
         by_kind[m["operator"]] = by_kind.get(m["operator"], 0) + 1
@@ -309,7 +335,8 @@ def write_report(args, mutants, results, head, dirty, path):
            f"- run: {ran}; killed {counts.get('killed', 0)}, timeout "
            f"{counts.get('timeout', 0)}, no-build {counts.get('no-build', 0)}, survived "
            f"{counts.get('survived', 0)}; equivalent {counts.get('equivalent', 0)}; "
-           f"not run {counts.get('not run', 0)}",
+           f"not run {counts.get('not run', 0)}; targeted {targeted} (only the named tests "
+           "built and run: a check of a test written for a mutant, not in the kill ratio)",
            f"- kill ratio: {killed}/{ran} = {100.0 * killed / ran:.1f} % of the non-equivalent "
            "mutants run" if ran else "- kill ratio: no mutant run",
            f"- time: {seconds / 60:.1f} min of rebuilds and test runs", "",
@@ -376,6 +403,8 @@ def main():
     p.add_argument("--timeout", type=int, default=600, help="per-test timeout [s]")
     p.add_argument("--run-timeout", type=int, default=1800,
                    help="timeout of one mutant's whole test run [s]")
+    p.add_argument("--tests", help="comma-separated test names: build and run only these "
+                                  "(a targeted check; the verdicts are marked as such)")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--nice", type=int, default=10)
     args = p.parse_args()
