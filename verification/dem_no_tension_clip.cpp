@@ -62,8 +62,41 @@ BOOST_AUTO_TEST_CASE(
     BOOST_TEST(clipped_steps >= 10); // the clip was reached, on several steps
     BOOST_TEST(solver.contacts().empty());
     // Free flight in the leapfrog is exact but for round-off: a few ulps of the height per
-    // step, 4 steps u (z0 + travel) [m]. A pull of 1 % of the spring force alone moves the
-    // sphere by ~ 1e-11 m over the contact, 1e5 times this bound.
+    // step, 4 steps u (z0 + travel) [m]; the unclipped dashpot would move the sphere by
+    // ~ 1e-8 m over the contact.
     BOOST_TEST(worst <=
                4.0 * double(steps) * std::numeric_limits<double>::epsilon() * (z0 + travel));
+}
+
+BOOST_AUTO_TEST_CASE(
+    the_clip_acts_from_the_first_newton_of_pull,
+    *boost::unit_test::description(
+        "the contact law alone, with prescribed kinematics whose unclipped total k delta + c "
+        "delta_dot runs from +2 % to -2 % of the spring force k delta (the band where the "
+        "force crosses zero): with no_tension the total is max(k delta + c delta_dot, 0) and "
+        "the dashpot's share total - spring (to an ulp)")) {
+    using M = ContactModel<normal::Hooke, damping::Viscous>;
+    M model;
+    model.tension = TensionPolicy::no_tension;
+    Material bead, wall;
+    bead.normal_stiffness = 1e5;
+    bead.damping_ratio = wall.damping_ratio = 0.5;
+    const double m = 1e-3, overlap = 1e-6;
+    const auto pair = model.prepare(MaterialPair{bead, wall, 5e-3, rigid, m, rigid});
+    const double spring = 1e5 * overlap, c = 2.0 * 0.5 * std::sqrt(m * 1e5);
+    for (int i = -20; i <= 20; ++i) {
+        const double unclipped = 0.001 * i * spring; // -2 % ... +2 % of k delta
+        ContactKinematics<3> k;
+        k.overlap = overlap;
+        k.normal = Vec<3>::UnitZ();
+        k.overlap_rate = (unclipped - spring) / c;
+        k.dt = 1e-7;
+        M::History<3> h;
+        const auto out = model.evaluate<3>(k, pair, h);
+        const double expected = std::max(spring + c * k.overlap_rate, 0.0);
+        BOOST_TEST(out.normal.total == expected, "at " << 0.1 * i << " % of k delta");
+        // total = spring + dashpot in floating point: the identity holds to an ulp of the spring.
+        BOOST_TEST(std::abs(out.normal.dashpot - (out.normal.total - out.normal.spring)) <=
+                   4.0 * std::numeric_limits<double>::epsilon() * spring);
+    }
 }
