@@ -116,7 +116,9 @@ def git(source, *args):
 
 def source_state(source):
     head = git(source, "rev-parse", "HEAD") or "unknown"
-    dirty = bool(git(source, "status", "--porcelain", "--untracked-files=no"))
+    # The report itself does not make the tree dirty.
+    changed = git(source, "status", "--porcelain", "--untracked-files=no").splitlines()
+    dirty = any(not line.endswith("mutation.md") for line in changed)
     return head, dirty
 
 
@@ -307,6 +309,12 @@ def write_report(args, mutants, results, head, dirty, path):
                 killers = (killers or "–") + f"; only {r['scope'].replace(',', ', ')} run"
             else:
                 current += r["git"] == head
+                also = sorted(k for k in results if k.startswith(m["id"] + " @ ")
+                              and results[k]["fingerprint"] == fingerprint(m)
+                              and results[k]["verdict"] != "survived")
+                if also:
+                    killers += "; also " + ", ".join(
+                        ", ".join(results[k]["failed"]) + " (targeted)" for k in also)
         counts[verdict] = counts.get(verdict, 0) + 1
         if verdict.startswith("survived"):
             survivors.append(m)
