@@ -21,6 +21,9 @@ function(demefg_add_test name)
                  "    {\"${name}\", \"${_labels}\", \"$<TARGET_FILE:${name}>\"},\n")
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  if("unit" IN_LIST T_LABELS OR "stress" IN_LIST T_LABELS) # for unit_stress_programs
+    set_property(GLOBAL APPEND PROPERTY DEMEFG_UNIT_STRESS_PROGRAMS ${name})
+  endif()
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
@@ -55,3 +58,10 @@ foreach(_id IN LISTS _study_ids)
     set_tests_properties(study.${_id} PROPERTIES TIMEOUT ${_timeout})
   endif()
 endforeach()
+
+# The programs of the unit and stress labels (and what they run): the sanitizer preset's test
+# set, and its build preset's only target (CMakePresets.json), so that `cmake --build --preset
+# sanitize` builds just those, not the studies' program or the benchmarks.
+get_property(_unit_stress GLOBAL PROPERTY DEMEFG_UNIT_STRESS_PROGRAMS)
+add_custom_target(unit_stress_programs)
+add_dependencies(unit_stress_programs ${_unit_stress})
