@@ -1,8 +1,12 @@
 // Collision-angle measures of a travel (cases/asperity/collision_angles.hpp).
 #include "cases/asperity/collision_angles.hpp"
 
+#include "oracles/asperity/profile.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace demefg::cases {
 
@@ -33,6 +37,34 @@ CollisionAngleSummary summarise_collision_angles(const AsperitySetup& s,
         c.rests_at_max_angle = std::abs(gap) <= 1e-4;
     }
     return c;
+}
+
+double first_contact_excess(const AsperitySetup& s, const AsperityMeasurement& m,
+                            double slack_fixed, double slack_per_radius) {
+    double worst = -1e9;
+    for (const auto& f : m.first_contacts) {
+        double valley = 0.0;
+        try {
+            valley = oracle::valley_collision_angle(s.surface, f.base, s.radius);
+        } catch (const std::invalid_argument&) { // circles apart: disc j-1 cannot be touched
+            continue;
+        }
+        const auto j = std::size_t(f.base);
+        const double big = s.radius + s.surface.radius[j];
+        const double px = s.surface.centre_x[j] + big * std::cos(valley);
+        const double py = big * std::sin(valley);
+        const double qx = px - s.surface.centre_x[j - 1], qy = py; // from disc j-1's centre
+        const double sin_alpha =
+            std::abs(std::cos(valley) * qy - std::sin(valley) * qx) / std::hypot(qx, qy);
+        const double slack = slack_fixed + slack_per_radius * big;
+        worst = std::max(worst, (f.angle - valley) / (slack / (big * sin_alpha)));
+    }
+    return worst;
+}
+
+double hardest_peak_overlap(const AsperitySetup& s) {
+    return std::pow(
+        5.0 * s.mass * s.max_impact_speed * s.max_impact_speed / (4.0 * s.hertz_stiffness), 0.4);
 }
 
 double dissipated_through_collision(const AsperityMeasurement& m, int k) {

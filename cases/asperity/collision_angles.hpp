@@ -27,6 +27,21 @@ struct CollisionAngleSummary {
 CollisionAngleSummary summarise_collision_angles(const AsperitySetup& setup,
                                                  const AsperityMeasurement& m);
 
+/// Largest excess of a first contact's angle over the valley angle of its base disc
+/// (oracles/asperity/profile.hpp), in units of what a position error slack = slack_fixed +
+/// slack_per_radius R [m] allows (R = r + r_j): clear of disc j-1 when it first touches disc j,
+/// the centre lies on disc j's circle of reach at or past the point where it meets disc j-1's.
+/// Where the two circles cross at an angle alpha, a centre `slack` inside disc j-1's circle
+/// moves that point by slack / sin(alpha) along the circle, an angle of slack / (R sin alpha).
+/// Valleys whose circles do not meet give no bound. <= 1: every first contact is where the
+/// geometry allows. -1e9 without first contacts.
+double first_contact_excess(const AsperitySetup& setup, const AsperityMeasurement& m,
+                            double slack_fixed, double slack_per_radius);
+
+/// The peak Hertz overlap of an elastic impact at setup.max_impact_speed, (5 m V^2 /
+/// (4 k_H))^(2/5) [m]: the deepest a DEM disc goes into a base disc.
+double hardest_peak_overlap(const AsperitySetup& setup);
+
 /// Energy dissipated [J/m] until the disc reaches its (k+1)-th new base disc; if it comes to
 /// rest having reached exactly k, its energy_dissipated; NaN if it reached fewer than k.
 double dissipated_through_collision(const AsperityMeasurement& m, int k);

@@ -50,10 +50,12 @@ Study asperity_gap(const StudyOptions& options) {
                "rtol 1e-10, e = Antypov-Elliott(sqrt(6) beta_n)).";
     s.acceptance =
         "Profile statistics: closed form = quadrature to 1e-11 (QAGP asked for 1e-12). Every "
-        "first contact of the hard disc with a new base disc lies at or below gamma^c (+1e-9 "
-        "rad): hitting disc j while clear of disc j-1 puts the centre at or past the valley "
-        "point; the DEM's, whose discs overlap by delta ~ 0.1 mm, within delta/(r + r_b) = 1e-3 "
-        "rad. Travel: the DEM rests no farther than the hard disc (its dashpot works in "
+        "first contact with a new base disc lies at or below gamma^c: hitting disc j while "
+        "clear of disc j-1 puts the centre at or past the valley point, to within what a "
+        "position error delta allows, delta / (R sin alpha) with alpha the angle at which the "
+        "circles of reach cross: delta = the oracle's touch tolerance 100 rtol R, the DEM's peak "
+        "Hertz overlap at its hardest impact. Travel: the DEM rests no farther than the hard disc "
+        "(its dashpot works in "
         "sustained contacts, a hard disc's slides lose nothing, asperity.fig_5_7), and both "
         "rest on the surface (no run leaves it). The rank correlations are findings, not "
         "checks.";
@@ -96,6 +98,7 @@ Study asperity_gap(const StudyOptions& options) {
                  "oracle_wall_s",
                  "dem_wall_s"};
     double worst_quadrature = 0.0, worst_angle_oracle = -1e9, worst_angle_dem = -1e9;
+    double excess_oracle = -1e9, excess_dem = -1e9; // in units of the allowance
     int farther = 0, off_surface = 0;
     double worst_mean_angle_gap = 0.0; // max |mean actual angle - gamma^c|, hard disc [rad]
     std::vector<double> mean_h, var_h, angle, travel_o, travel_d;
@@ -111,6 +114,10 @@ Study asperity_gap(const StudyOptions& options) {
             worst_angle_oracle = std::max(worst_angle_oracle, f.angle - gc);
         for (const auto& f : r.dem.first_contacts)
             worst_angle_dem = std::max(worst_angle_dem, f.angle - gc);
+        // The touch tolerance 100 rtol R at oracle_for's rtol = 1e-10 (study_tools).
+        excess_oracle = std::max(excess_oracle, first_contact_excess(su, r.oracle, 0.0, 1e-8));
+        excess_dem =
+            std::max(excess_dem, first_contact_excess(su, r.dem, hardest_peak_overlap(su), 0.0));
         const bool rests =
             r.dem.outcome == TravelOutcome::rests && r.oracle.outcome == TravelOutcome::rests;
         if (!rests) ++off_surface;
@@ -131,11 +138,15 @@ Study asperity_gap(const StudyOptions& options) {
     }
     s.check("mean and variance in closed form = GSL quadrature to 1e-11, every surface",
             worst_quadrature <= 1e-11, "largest relative difference " + fmt(worst_quadrature));
-    s.check("the hard disc's first contacts lie at or below gamma^c (+1e-9 rad)",
-            worst_angle_oracle <= 1e-9,
-            "largest gamma - gamma^c " + fmt(worst_angle_oracle) + " rad");
-    s.check("the DEM's first contacts lie at or below gamma^c + delta/(r + r_b) = 1e-3 rad",
-            worst_angle_dem <= 1e-3, "largest gamma - gamma^c " + fmt(worst_angle_dem) + " rad");
+    s.check("the hard disc's first contacts lie at or below gamma^c, within its touch "
+            "tolerance",
+            excess_oracle <= 1.0,
+            "largest gamma - gamma^c " + fmt(worst_angle_oracle) + " rad, " + fmt(excess_oracle) +
+                " of the allowance");
+    s.check("the DEM's first contacts lie at or below gamma^c, within its peak overlap",
+            excess_dem <= 1.0,
+            "largest gamma - gamma^c " + fmt(worst_angle_dem) + " rad, " + fmt(excess_dem) +
+                " of the allowance");
     s.check("every run rests on the surface (DEM and oracle)", off_surface == 0,
             std::to_string(off_surface) + " of " + std::to_string(runs.size()) + " do not");
     s.check("the DEM rests no farther than the hard disc", farther == 0,

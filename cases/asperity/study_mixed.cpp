@@ -54,35 +54,6 @@ AsperityMeasurement oracle_record(const AsperitySetup& s) {
     return run_asperity_oracle(s, 0.0, 1e-5, oracle_rtol);
 }
 
-// Largest excess of a first contact's angle over the valley angle of its base disc, in units
-// of what a position error slack = slack_fixed + slack_per_radius R [m] allows: clear of disc j-1
-// when it first touches disc j, the centre lies on disc j's circle (radius R = r + r_j) at or past
-// the point where it meets disc j-1's circle. Where the two circles cross at an angle alpha, a
-// centre `slack` inside disc j-1's circle moves that point by slack / sin(alpha) along the circle,
-// an angle of slack / (R sin alpha). Valleys whose circles do not meet give no bound.
-double worst_valley_excess(const AsperitySetup& s, const AsperityMeasurement& m, double slack_fixed,
-                           double slack_per_radius) {
-    double worst = -1e9;
-    for (const auto& f : m.first_contacts) {
-        double valley = 0.0;
-        try {
-            valley = oracle::valley_collision_angle(s.surface, f.base, s.radius);
-        } catch (const std::invalid_argument&) { // circles apart: disc j-1 cannot be touched
-            continue;
-        }
-        const auto j = std::size_t(f.base);
-        const double big = s.radius + s.surface.radius[j];
-        const double px = s.surface.centre_x[j] + big * std::cos(valley);
-        const double py = big * std::sin(valley);
-        const double qx = px - s.surface.centre_x[j - 1], qy = py; // from disc j-1's centre
-        const double sin_alpha =
-            std::abs(std::cos(valley) * qy - std::sin(valley) * qx) / std::hypot(qx, qy);
-        const double slack = slack_fixed + slack_per_radius * big;
-        worst = std::max(worst, (f.angle - valley) / (slack / (big * sin_alpha)));
-    }
-    return worst;
-}
-
 } // namespace
 
 Study asperity_mixed(const StudyOptions& options) {
@@ -161,8 +132,8 @@ Study asperity_mixed(const StudyOptions& options) {
         const double peak_overlap = std::pow(5.0 * su.mass * su.max_impact_speed *
                                                  su.max_impact_speed / (4.0 * su.hertz_stiffness),
                                              0.4);
-        excess_o = std::max(excess_o, worst_valley_excess(su, r.oracle, 0.0, 100.0 * oracle_rtol));
-        excess_d = std::max(excess_d, worst_valley_excess(su, r.dem, peak_overlap, 0.0));
+        excess_o = std::max(excess_o, first_contact_excess(su, r.oracle, 0.0, 100.0 * oracle_rtol));
+        excess_d = std::max(excess_d, first_contact_excess(su, r.dem, peak_overlap, 0.0));
         worst_balance = std::max(worst_balance, r.dem.energy_balance_error);
         const bool rest_o = r.oracle.outcome == TravelOutcome::rests;
         const bool rest_d = r.dem.outcome == TravelOutcome::rests;
