@@ -596,6 +596,19 @@ CaseResult to_case_result(const std::string& engine, const AsperityMeasurement& 
 
 } // namespace
 
+void add_dem_travel_outputs(CaseResult& r, double energy_balance_error, double dt, double stable_dt,
+                            long steps) {
+    r.output("energy_balance_error", energy_balance_error);
+    constexpr double balance_tolerance = 0.01;
+    if (energy_balance_error > balance_tolerance)
+        r.warnings.push_back("the energy ledger is off by " + fmt(energy_balance_error) +
+                             " of the initial kinetic energy, above " + fmt(balance_tolerance) +
+                             ": lower dt");
+    r.output("time_step", dt);
+    r.output("stable_time_step", stable_dt);
+    r.output("steps", double(steps));
+}
+
 CaseInfo asperity_case_info() {
     CaseInfo info;
     info.writes_snapshots = true;
@@ -607,17 +620,7 @@ CaseInfo asperity_case_info() {
         ctl.vtk_dir = o.out_dir;
         const AsperityMeasurement m = run_asperity_dem(s, ctl);
         CaseResult r = to_case_result("dem", m);
-        r.output("energy_balance_error", m.energy_balance_error);
-        // The run's own accuracy: the ledger's balance against the initial kinetic energy
-        // (the asperity.energy study shows it at 1e-4 at the default dt).
-        constexpr double balance_tolerance = 0.01;
-        if (m.energy_balance_error > balance_tolerance)
-            r.warnings.push_back("the energy ledger is off by " + fmt(m.energy_balance_error) +
-                                 " of the initial kinetic energy, above " + fmt(balance_tolerance) +
-                                 ": lower dt");
-        r.output("time_step", s.dt);
-        r.output("stable_time_step", s.stable_dt);
-        r.output("steps", double(m.steps));
+        add_dem_travel_outputs(r, m.energy_balance_error, s.dt, s.stable_dt, m.steps);
         r.notes.push_back("collision_count counts contact episodes with base discs; "
                           "time_to_rest: speed below 1e-3 m/s in a valley for 0.2 s");
         return r;

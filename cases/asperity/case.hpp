@@ -116,6 +116,12 @@ AsperityMeasurement run_asperity_oracle(const AsperitySetup& setup, double sampl
                                         double chatter_speed = 1e-5,
                                         double relative_tolerance = 1e-10);
 
+/// A DEM travel's own accuracy and cost in its result: energy_balance_error (with a warning
+/// above 0.01 of the initial kinetic energy: lower dt; asperity.energy measures 1e-4 at the
+/// default dt), time_step, stable_time_step and steps.
+void add_dem_travel_outputs(CaseResult& r, double energy_balance_error, double dt, double stable_dt,
+                            long steps);
+
 /// Convert an oracle result (event-driven or stepped) into the case's measurement.
 AsperityMeasurement measurement_from_oracle(const AsperitySetup& setup,
                                             const oracle::AsperityResult& result);

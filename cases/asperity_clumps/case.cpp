@@ -543,18 +543,9 @@ CaseInfo asperity_clumps_case_info() {
         const ClumpTravelSetup s = asperity_clumps_setup(p);
         const ClumpTravel m = run_clump_travel(s);
         CaseResult r = travel_result("dem", m);
-        r.output("energy_balance_error", m.energy_balance_error);
         r.output("max_angular_velocity", m.max_abs_omega);
-        // As `asperity`: the ledger's balance against the initial kinetic energy.
-        constexpr double balance_tolerance = 0.01;
-        if (m.energy_balance_error > balance_tolerance)
-            r.warnings.push_back("the energy ledger is off by " + fmt(m.energy_balance_error) +
-                                 " of the initial kinetic energy, above " + fmt(balance_tolerance) +
-                                 ": lower dt");
         r.output("moving_mass", s.mass);
-        r.output("time_step", s.dt);
-        r.output("stable_time_step", s.stable_dt);
-        r.output("steps", double(m.steps));
+        add_dem_travel_outputs(r, m.energy_balance_error, s.dt, s.stable_dt, m.steps);
         r.notes.push_back("collision_count counts contact episodes with base bodies; "
                           "time_to_rest: speed below 1e-3 m/s, touching, for 0.2 s");
         return r;
