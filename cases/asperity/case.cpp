@@ -193,8 +193,9 @@ AsperitySetup asperity_setup(const Parameters& p) {
         std::sqrt(s.initial_velocity * s.initial_velocity + 2.0 * s.gravity * fall);
     // Peak overlap of an elastic Hertz impact at that speed, (5 m V^2 / (4 k_H))^(2/5), and
     // the tangent stiffness there: the stiffest state a contact reaches.
-    const double peak = std::pow(
+    s.peak_overlap = std::pow(
         5.0 * s.mass * s.max_impact_speed * s.max_impact_speed / (4.0 * s.hertz_stiffness), 0.4);
+    const double peak = s.peak_overlap;
     // At the hardest impact the overlap must stay below the base disc's radius, or the disc
     // passes through it (the G = 1 GPa row of the stiffness study reaches 0.2 r_b).
     if (!(peak < smallest_base))
@@ -490,12 +491,14 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
         }
         // A pocket holds the disc once it is on the substrate with less mechanical energy
         // (kinetic + strain + m g y, base centres at y = 0) than the top of a base disc needs.
-        const int k = oracle::asperity_detail::valley_of(s.surface, x_n.x());
-        if (on_substrate && s.pocket_free_play > 0.0 &&
-            oracle::asperity_detail::pocket_free_play(s.surface, k, s.radius) > 0.0 &&
-            ledger.kinetic + ledger.strain + s.mass * s.gravity * x_n.y() <
-                s.mass * s.gravity *
-                    oracle::asperity_detail::pocket_escape_height(s.surface, k, s.radius)) {
+        const auto trapped_here = [&] { // on the substrate, only where some valley is a pocket
+            const int k = oracle::asperity_detail::valley_of(s.surface, x_n.x());
+            return oracle::asperity_detail::pocket_free_play(s.surface, k, s.radius) > 0.0 &&
+                   ledger.kinetic + ledger.strain + s.mass * s.gravity * x_n.y() <
+                       s.mass * s.gravity *
+                           oracle::asperity_detail::pocket_escape_height(s.surface, k, s.radius);
+        };
+        if (on_substrate && s.pocket_free_play > 0.0 && trapped_here()) {
             slow_since = t;
             m.outcome = TravelOutcome::trapped;
             break;

@@ -43,9 +43,12 @@ struct AsperitySetup {
     double hertz_stiffness = 0; ///< k_H of a moving-disc/base-disc contact [N/m^1.5]
     double spacing = 0; ///< base centre spacing (2 + gap_ratio) r_b [m] (mixed: of the means)
     double max_impact_speed = 0; ///< bound on any normal impact speed [m/s]
-    double stable_dt = 0;        ///< central-difference limit at that impact's peak [s]
-    double dt = 0;               ///< DEM step [s]
-    double max_travel_time = 0;  ///< the horizon [s]: a disc moving then ends the run
+    /// Peak overlap of an elastic Hertz impact at that speed, (5 m V^2 / (4 k_H))^(2/5) [m]:
+    /// the deepest the DEM disc goes into a base disc.
+    double peak_overlap = 0;
+    double stable_dt = 0;       ///< central-difference limit at that impact's peak [s]
+    double dt = 0;              ///< DEM step [s]
+    double max_travel_time = 0; ///< the horizon [s]: a disc moving then ends the run
     /// Horizontal free play on the substrate between two base discs [m], spacing - 2
     /// sqrt((r + r_b)^2 - r^2): positive, every valley is a pocket (the disc reaches the
     /// substrate and cannot touch both base discs there, so it never rests in a valley).

@@ -62,11 +62,6 @@ double first_contact_excess(const AsperitySetup& s, const AsperityMeasurement& m
     return worst;
 }
 
-double hardest_peak_overlap(const AsperitySetup& s) {
-    return std::pow(
-        5.0 * s.mass * s.max_impact_speed * s.max_impact_speed / (4.0 * s.hertz_stiffness), 0.4);
-}
-
 double dissipated_through_collision(const AsperityMeasurement& m, int k) {
     const int reached = int(m.first_contacts.size());
     if (reached > k) return m.first_contacts[std::size_t(k)].dissipated_before;

@@ -38,10 +38,6 @@ CollisionAngleSummary summarise_collision_angles(const AsperitySetup& setup,
 double first_contact_excess(const AsperitySetup& setup, const AsperityMeasurement& m,
                             double slack_fixed, double slack_per_radius);
 
-/// The peak Hertz overlap of an elastic impact at setup.max_impact_speed, (5 m V^2 /
-/// (4 k_H))^(2/5) [m]: the deepest a DEM disc goes into a base disc.
-double hardest_peak_overlap(const AsperitySetup& setup);
-
 /// Energy dissipated [J/m] until the disc reaches its (k+1)-th new base disc; if it comes to
 /// rest having reached exactly k, its energy_dissipated; NaN if it reached fewer than k.
 double dissipated_through_collision(const AsperityMeasurement& m, int k);

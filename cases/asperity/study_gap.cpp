@@ -114,10 +114,9 @@ Study asperity_gap(const StudyOptions& options) {
             worst_angle_oracle = std::max(worst_angle_oracle, f.angle - gc);
         for (const auto& f : r.dem.first_contacts)
             worst_angle_dem = std::max(worst_angle_dem, f.angle - gc);
-        // The touch tolerance 100 rtol R at oracle_for's rtol = 1e-10 (study_tools).
-        excess_oracle = std::max(excess_oracle, first_contact_excess(su, r.oracle, 0.0, 1e-8));
-        excess_dem =
-            std::max(excess_dem, first_contact_excess(su, r.dem, hardest_peak_overlap(su), 0.0));
+        excess_oracle =
+            std::max(excess_oracle, first_contact_excess(su, r.oracle, 0.0, oracle_touch_slack));
+        excess_dem = std::max(excess_dem, first_contact_excess(su, r.dem, su.peak_overlap, 0.0));
         const bool rests =
             r.dem.outcome == TravelOutcome::rests && r.oracle.outcome == TravelOutcome::rests;
         if (!rests) ++off_surface;
@@ -229,6 +228,8 @@ Study asperity_gap(const StudyOptions& options) {
         double gap, setting;
         AsperitySetup setup;
         AsperityMeasurement m;
+        long long valleys_off = 0; ///< reference rest valley minus the run's
+        double rms = 0;            ///< RMS vx over the window / v0, against the reference
     };
     std::vector<Precision> pr;
     const std::vector<double> wp_gaps =
@@ -244,38 +245,43 @@ Study asperity_gap(const StudyOptions& options) {
             pr.push_back(
                 {"oracle rtol", eta, rtol, asperity_setup(with({{"gap_ratio", eta}})), {}});
     }
+    // The reference: the oracle at rtol 1e-12 on the same surface, sampled at the run's
+    // instants: for the oracle rows their own rtol 1e-12 row; a DEM run's dt differs with G, so
+    // it gets its own.
+    constexpr double reference_rtol = 1e-12;
+    const auto compare = [](Precision& q, const AsperityMeasurement& reference) {
+        q.valleys_off = reference.rest_valley - q.m.rest_valley;
+        q.rms = trajectory_error(q.m.samples, reference.samples, trajectory_window).rms_vx /
+                q.setup.initial_velocity;
+    };
     parallel_runs(pr.size(), [&](std::size_t i) {
-        pr[i].m = pr[i].engine == "oracle rtol" ? oracle_for(pr[i].setup, 1e-5, pr[i].setting)
-                                                : dem(pr[i].setup);
+        Precision& q = pr[i];
+        if (q.engine == "oracle rtol") {
+            q.m = oracle_for(q.setup, 1e-5, q.setting);
+        } else {
+            q.m = dem(q.setup);
+            compare(q, oracle_for(q.setup, 1e-5, reference_rtol));
+        }
     });
+    for (Precision& q : pr)
+        if (q.engine == "oracle rtol")
+            for (const Precision& o : pr)
+                if (o.engine == q.engine && o.gap == q.gap && o.setting == reference_rtol)
+                    compare(q, o.m);
     bool approaches = true; // the DEM's valley and RMS error do not grow with G
     std::string approach_detail;
     for (std::size_t i = 0; i < pr.size(); ++i) {
         const Precision& q = pr[i];
-        // The reference: the oracle at rtol 1e-12 on the same surface, sampled at the same
-        // instants as the run (the DEM's dt differs with G).
-        const Precision* ref = nullptr;
-        for (const Precision& o : pr)
-            if (o.engine == "oracle rtol" && o.gap == q.gap && o.setting == 1e-12) ref = &o;
-        const AsperityMeasurement reference =
-            q.engine == "oracle rtol" ? ref->m : oracle_for(q.setup, 1e-5, 1e-12);
-        const double rms =
-            trajectory_error(q.m.samples, reference.samples, trajectory_window).rms_vx /
-            q.setup.initial_velocity;
-        wp.add_row({q.engine, q.gap, q.setting, (long long)q.m.rest_valley,
-                    (long long)(reference.rest_valley - q.m.rest_valley), rms, q.m.wall_seconds});
-        if (q.engine != "oracle rtol" && i > 0 && pr[i - 1].engine == q.engine &&
-            pr[i - 1].gap == q.gap) { // pr[i - 1] is the next stiffer G
-            const auto& stiffer = wp.rows[wp.rows.size() - 2];
-            const auto& softer = wp.rows.back();
-            const bool ok = std::get<long long>(stiffer[4]) <= std::get<long long>(softer[4]) &&
-                            std::get<double>(stiffer[5]) < std::get<double>(softer[5]);
-            approaches = approaches && ok;
-            approach_detail += "eta = " + fmt(q.gap) + ", G " + fmt(q.setting) + " -> " +
-                               fmt(pr[i - 1].setting) + ": RMS " +
-                               fmt(std::get<double>(softer[5])) + " -> " +
-                               fmt(std::get<double>(stiffer[5])) + "; ";
-        }
+        wp.add_row({q.engine, q.gap, q.setting, (long long)q.m.rest_valley, q.valleys_off, q.rms,
+                    q.m.wall_seconds});
+        if (q.engine == "oracle rtol" || i == 0 || pr[i - 1].engine != q.engine ||
+            pr[i - 1].gap != q.gap)
+            continue;
+        const Precision& stiffer = pr[i - 1]; // the next stiffer G on the same surface
+        approaches = approaches && stiffer.valleys_off <= q.valleys_off && stiffer.rms < q.rms;
+        approach_detail += "eta = " + fmt(q.gap) + ", G " + fmt(q.setting) + " -> " +
+                           fmt(stiffer.setting) + ": RMS " + fmt(q.rms) + " -> " +
+                           fmt(stiffer.rms) + "; ";
     }
     s.check("the DEM approaches the hard disc as G grows: valleys off and RMS vx error fall",
             approaches, approach_detail);

@@ -46,10 +46,9 @@ Settings mixed_settings(unsigned long seed) {
 }
 
 // The oracle without trajectory samples (the rest and the collision record are what this study
-// reads), at its default rtol 1e-10: at 1e-8 a first contact on these surfaces can lie 1e-6 m
+// reads), at the studies' rtol 1e-10: at 1e-8 a first contact on these surfaces can lie 1e-6 m
 // inside the previous base disc (300 times the touch tolerance, a sliding segment's error),
 // which the valley-angle check below detects; at 1e-10 the largest is 1e-16 m.
-constexpr double oracle_rtol = 1e-10;
 AsperityMeasurement oracle_record(const AsperitySetup& s) {
     return run_asperity_oracle(s, 0.0, 1e-5, oracle_rtol);
 }
@@ -126,14 +125,11 @@ Study asperity_mixed(const StudyOptions& options) {
     std::vector<std::size_t> disagree;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const SurfaceRun& r = runs[i];
-        // The oracle touches a support within 100 rtol R (oracles/asperity/event_driven.cpp);
-        // the DEM's discs overlap by up to the peak Hertz overlap of its hardest impact.
+        // The oracle touches a support within 100 rtol R (study_tools: oracle_touch_slack); the
+        // DEM's discs overlap by up to the peak Hertz overlap of its hardest impact.
         const AsperitySetup& su = r.setup;
-        const double peak_overlap = std::pow(5.0 * su.mass * su.max_impact_speed *
-                                                 su.max_impact_speed / (4.0 * su.hertz_stiffness),
-                                             0.4);
-        excess_o = std::max(excess_o, first_contact_excess(su, r.oracle, 0.0, 100.0 * oracle_rtol));
-        excess_d = std::max(excess_d, first_contact_excess(su, r.dem, peak_overlap, 0.0));
+        excess_o = std::max(excess_o, first_contact_excess(su, r.oracle, 0.0, oracle_touch_slack));
+        excess_d = std::max(excess_d, first_contact_excess(su, r.dem, su.peak_overlap, 0.0));
         worst_balance = std::max(worst_balance, r.dem.energy_balance_error);
         const bool rest_o = r.oracle.outcome == TravelOutcome::rests;
         const bool rest_d = r.dem.outcome == TravelOutcome::rests;

@@ -41,7 +41,13 @@ TrajectoryError trajectory_error(const std::vector<oracle::AsperitySample>& a,
 AsperityMeasurement dem(const AsperitySetup& s, double end_time = 0.0);
 
 /// The hard-disc oracle of a set-up, sampled at the DEM's instants.
-AsperityMeasurement oracle_for(const AsperitySetup& s, double chatter = 1e-5, double rtol = 1e-10);
+/// The studies' oracle tolerance (CVODE rtol). The oracle counts a support as touching within
+/// 100 rtol R (oracles/asperity/event_driven.cpp): the position slack of its contacts.
+constexpr double oracle_rtol = 1e-10;
+constexpr double oracle_touch_slack = 100.0 * oracle_rtol; // [per unit R = r + r_j]
+
+AsperityMeasurement oracle_for(const AsperitySetup& s, double chatter = 1e-5,
+                               double rtol = oracle_rtol);
 
 /// One surface of a sweep: its set-up and the two engines' travels on it.
 struct SurfaceRun {
