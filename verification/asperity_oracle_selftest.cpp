@@ -1,10 +1,12 @@
 // Self-tests of the asperity references (label unit): events against closed-form kinematics
 // (free fall, sliding on a circle, lift-off where the normal force vanishes), the energy
-// bookkeeping, and the limits e = 1 (never rests) and e = 0 (no rebound).
+// bookkeeping, the limits e = 1 (never rests) and e = 0 (no rebound), and the closed-form
+// flight events (the earliest crossing of a polynomial gap).
 #define BOOST_TEST_MODULE asperity_oracle_selftest
 #include <boost/test/unit_test.hpp>
 
 #include "oracles/asperity/event_driven.hpp"
+#include "oracles/asperity/polynomial_crossing.hpp"
 #include "oracles/asperity/stepped.hpp"
 
 #include <cmath>
@@ -144,4 +146,52 @@ BOOST_AUTO_TEST_CASE(
     const AsperityResult rest = solve_asperity_event_driven(in);
     BOOST_TEST(!rest.trapped);
     BOOST_TEST(rest.rest_valley >= 0);
+}
+
+BOOST_AUTO_TEST_CASE(
+    first_crossing_finds_the_earliest_root_in_its_direction,
+    *boost::unit_test::description(
+        "p = (t-1)(t-2)(t-3)(t-4) = t^4 - 10 t^3 + 35 t^2 - 50 t + 24 falls through zero at t = 1 "
+        "and 3 and rises at 2 and 4: the earliest downward crossing is 1, upward 2, either 1; a "
+        "horizon short of a root gives none.")) {
+    using namespace demefg::oracle::asperity_detail;
+    const Quartic p{24.0, -50.0, 35.0, -10.0, 1.0};
+    // Brent to 1e-14 relative: a simple root of a well-scaled quartic within a few ulp of that
+    BOOST_TEST(first_crossing(p, -1, 10.0).value() == 1.0, boost::test_tools::tolerance(1e-13));
+    BOOST_TEST(first_crossing(p, +1, 10.0).value() == 2.0, boost::test_tools::tolerance(1e-13));
+    BOOST_TEST(first_crossing(p, 0, 10.0).value() == 1.0, boost::test_tools::tolerance(1e-13));
+    BOOST_TEST(!first_crossing(p, -1, 0.5).has_value());
+    BOOST_TEST(first_crossing(p, -1, 2.5).value() == 1.0, boost::test_tools::tolerance(1e-13));
+    BOOST_CHECK_THROW(first_crossing(p, -1, 0.0), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(
+    first_crossing_finds_a_graze_a_sampled_search_would_step_over,
+    *boost::unit_test::description(
+        "p = (t-1)^2 - 1e-12 is below zero only on 1 -+ 1e-6, a window 2e-6 long in a horizon of "
+        "10: the cut at the critical point t = 1 brackets it, so the downward root 1 - 1e-6 is "
+        "found; p = (t-1)^2 + 1e-12 never crosses.")) {
+    using namespace demefg::oracle::asperity_detail;
+    const Quartic dip{1.0 - 1e-12, -2.0, 1.0, 0.0, 0.0};
+    // near the roots p is a difference of terms of size 1, evaluated to ~2 ulp = 4.4e-16, and
+    // |p'| = 2e-6 there: the roots are determined to ~4.4e-16 / 2e-6 = 2.2e-10 (a window of
+    // 2e-6 is still resolved to 1e-4 of its length)
+    BOOST_TEST(first_crossing(dip, -1, 10.0).value() == 1.0 - 1e-6,
+               boost::test_tools::tolerance(2.2e-10));
+    BOOST_TEST(first_crossing(dip, +1, 10.0).value() == 1.0 + 1e-6,
+               boost::test_tools::tolerance(2.2e-10));
+    const Quartic clear{1.0 + 1e-12, -2.0, 1.0, 0.0, 0.0};
+    BOOST_TEST(!first_crossing(clear, 0, 10.0).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(
+    first_crossing_ignores_a_zero_at_the_start,
+    *boost::unit_test::description(
+        "as CVODE's root finding: p = -t + t^2 is zero at t = 0 and falls: no downward root "
+        "there; it rises through zero at t = 1 (upward root 1) and never falls through it "
+        "again.")) {
+    using namespace demefg::oracle::asperity_detail;
+    const Quartic p{0.0, -1.0, 1.0, 0.0, 0.0};
+    BOOST_TEST(!first_crossing(p, -1, 10.0).has_value());
+    BOOST_TEST(first_crossing(p, +1, 10.0).value() == 1.0, boost::test_tools::tolerance(1e-13));
 }

@@ -401,6 +401,9 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
     m.total_loss.assign(n_base, 0.0);
     m.contacts_per_disc.assign(n_base, 0);
     std::vector<char> touching(n_base, 0), primary_open(n_base, 0), seen(n_base, 0);
+    // The base discs touched in the last step and in this one (a few; kept so that a step
+    // visits its contacts, not all base discs).
+    std::vector<int> touched_before, touched_now;
     const long sample_every = std::max(1L, std::lround(ctl.sample_interval / s.dt));
     const double kinetic_0 = 0.5 * s.mass * s.initial_velocity * s.initial_velocity;
     Progress progress("asperity kernel run (at rest in a valley ends it)", 0.0);
@@ -432,7 +435,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
             m.total_loss[j] += solver.ended_work()[k].dashpot;
             if (primary_open[j]) m.primary_loss[j] += solver.ended_work()[k].dashpot;
         }
-        std::vector<char> now(n_base, 0);
+        touched_now.clear();
         int touching_count = 0, first = -1, second = -1;
         bool on_substrate = false;
         for (std::size_t k = 0; k < solver.contacts().size(); ++k) {
@@ -440,7 +443,7 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
             if (c.kind == dem::PartnerKind::wall) on_substrate = true;
             if (c.kind != dem::PartnerKind::particle) continue;
             const auto j = std::size_t(c.partner - 1);
-            now[j] = 1;
+            touched_now.push_back(int(j));
             const double work = solver.contact_work()[k].dashpot;
             m.total_loss[j] += work;
             if (primary_open[j] || !seen[j]) {
@@ -451,19 +454,25 @@ AsperityMeasurement run_asperity_dem(const AsperitySetup& s, const AsperityDemCo
             (first < 0 ? first : second) = int(j);
             ++touching_count;
         }
-        for (std::size_t j = 0; j < n_base; ++j) {
-            if (now[j] && !touching[j]) {
-                if (m.contacts_per_disc[j] == 0 && j != 0) // first contact, not the start disc
-                    m.first_contacts.push_back(
-                        {int(j), t, x_n.x(),
-                         std::atan2(x_n.y(), x_n.x() - bx[j]), // from the base centre (y = 0)
-                         dissipated_before});
-                ++m.contacts_per_disc[j];
-                ++m.collision_count;
-            }
-            if (!now[j] && touching[j]) primary_open[j] = 0;
-            touching[j] = now[j];
+        std::sort(touched_now.begin(), touched_now.end()); // new episodes in disc order
+        for (const int jj : touched_now) {
+            const auto j = std::size_t(jj);
+            if (touching[j]) continue;
+            if (m.contacts_per_disc[j] == 0 && j != 0) // first contact, not the start disc
+                m.first_contacts.push_back({jj, t, x_n.x(),
+                                            std::atan2(x_n.y(), x_n.x() - bx[j]), // from y = 0
+                                            dissipated_before});
+            ++m.contacts_per_disc[j];
+            ++m.collision_count;
         }
+        for (const int j : touched_before) // episodes that ended in this step
+            if (!std::binary_search(touched_now.begin(), touched_now.end(), j)) {
+                primary_open[std::size_t(j)] = 0;
+                touching[std::size_t(j)] = 0;
+            }
+        for (const int j : touched_now)
+            touching[std::size_t(j)] = 1;
+        touched_before.swap(touched_now);
         mechanical = ledger.kinetic + ledger.strain + s.mass * s.gravity * (x_n.y() - y_start);
         if (n % sample_every == 0) {
             oracle::AsperitySample sm;

@@ -1,6 +1,8 @@
 // Event-driven hard-disc motion on an asperity surface; see oracles/asperity/event_driven.hpp.
 #include "oracles/asperity/event_driven.hpp"
 
+#include "oracles/asperity/polynomial_crossing.hpp"
+
 #include "oracles/common/argument_checks.hpp"
 #include "oracles/common/cvode_session.hpp"
 
@@ -8,9 +10,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace demefg::oracle {
@@ -119,6 +125,89 @@ int roots(double /*t*/, N_Vector y, double* g, void* data) {
     }
     return 0;
 }
+
+/// A flight under gravity in closed form, with the interface of CvodeSession so that a segment's
+/// event handling is shared: p(t) = p0 + v0 (t - t0) + a (t - t0)^2 / 2, a = (0, -g), and each
+/// root function of the segment (the same g_i as `roots`, minus the same offsets) a polynomial
+/// in t - t0 whose earliest crossing in its direction is found by first_crossing.
+class FlightPath {
+  public:
+    FlightPath(const Segment& seg, double t0, Vec2 p0, Vec2 v0, double stop,
+               const std::vector<int>& directions)
+        : t0_(t0), time_(t0), p0_(p0), v0_(v0), gravity_(seg.in->gravity),
+          found_(seg.roots.size(), 0) {
+        const double horizon = stop - t0;
+        const auto& xs = seg.in->surface.centre_x;
+        const double g = gravity_;
+        for (std::size_t i = 0; i < seg.roots.size(); ++i) {
+            const RootSpec& r = seg.roots[i];
+            Quartic q{0.0, 0.0, 0.0, 0.0, 0.0};
+            switch (r.kind) {
+            case Root::contact: { // |d0 + v0 t + a t^2/2|^2 - (r + r_j)^2 - offset
+                const double dx = p0.x - xs[std::size_t(r.base)], dy = p0.y;
+                q = {seg.contact_function(r.base, p0) - r.offset, 2.0 * (dx * v0.x + dy * v0.y),
+                     v0.x * v0.x + v0.y * v0.y - g * dy, -g * v0.y, 0.25 * g * g};
+                break;
+            }
+            case Root::substrate:
+                q = {p0.y - seg.in->radius - r.offset, v0.y, -0.5 * g, 0.0, 0.0};
+                break;
+            case Root::window:
+                q = {p0.x - (r.base == 0 ? seg.x_lo : seg.x_hi), v0.x, 0.0, 0.0, 0.0};
+                break;
+            case Root::past_end:
+                q = {p0.x - (r.base == 0 ? xs.front() : xs.back()), v0.x, 0.0, 0.0, 0.0};
+                break;
+            case Root::lift_off:
+            case Root::reversal:
+                throw std::logic_error("FlightPath: a sliding root in a flight");
+            }
+            if (horizon <= 0.0) continue;
+            const std::optional<double> t = first_crossing(q, directions[i], horizon);
+            if (t && (!event_ || *t < *event_)) {
+                event_ = t;
+                event_root_ = i;
+            }
+        }
+    }
+
+    /// Moves to t_out, or to the earliest event before it (returns true then).
+    bool advance(double t_out) {
+        const bool root = event_ && t0_ + *event_ <= t_out;
+        elapsed_ = root ? *event_ : t_out - t0_;
+        time_ = t0_ + elapsed_;
+        if (root) {
+            std::fill(found_.begin(), found_.end(), 0);
+            found_[event_root_] = 1;
+        }
+        return root;
+    }
+    double time() const { return time_; }
+    /// (x, y, vx, vy) at time().
+    double state(std::size_t i) const {
+        const double t = elapsed_;
+        switch (i) {
+        case 0:
+            return p0_.x + v0_.x * t;
+        case 1:
+            return p0_.y + v0_.y * t - 0.5 * gravity_ * t * t;
+        case 2:
+            return v0_.x;
+        default:
+            return v0_.y - gravity_ * t;
+        }
+    }
+    std::vector<int> roots_found() const { return found_; }
+    long num_steps() const { return 0; }
+
+  private:
+    double t0_, time_, elapsed_ = 0.0; ///< start, now, and now - start [s]
+    Vec2 p0_, v0_;
+    double gravity_;
+    std::optional<double> event_; ///< earliest root, in seconds after t0
+    std::size_t event_root_ = 0;
+    std::vector<int> found_;
+};
 
 class EventDrivenSolver {
   public:
@@ -378,11 +467,26 @@ class EventDrivenSolver {
         }
     }
 
+    /// The session for a state of `size` entries, restarted at t_ (one per state size, reused
+    /// across segments; a new session per segment would cost its allocations ~900 times a run).
+    CvodeSession& session_for(std::span<const double> y0, double rtol,
+                              std::span<const double> atol) {
+        auto& slot = y0.size() == 2 ? two_state_session_ : four_state_session_;
+        if (!slot)
+            slot = std::make_unique<CvodeSession>(&rhs, &segment_, t_, y0, rtol, atol);
+        else
+            slot->restart(t_, y0, rtol, atol);
+        return *slot;
+    }
+
     void integrate_segment() {
-        Segment seg;
+        Segment& seg = segment_;
         seg.in = &in_;
         seg.mode = mode_;
         seg.base = base_;
+        seg.big_radius = 0.0;
+        seg.x_lo = seg.x_hi = 0.0;
+        seg.roots.clear();
         std::vector<double> y0, atol;
         const double rtol = in_.relative_tolerance;
         double max_step = 0.0, stop = 0.0;
@@ -430,21 +534,6 @@ class EventDrivenSolver {
         }
         seg.roots.push_back({Root::past_end, 0, 0.0});
         seg.roots.push_back({Root::past_end, 1, 0.0});
-        // A support touching at t0 is masked by CVODE until its root function leaves zero,
-        // which CVODE tests at t0 + h0/10: if the disc can come back to it (the gap's second
-        // derivative a = v_t^2/R - g n_y is negative), the first steps must be shorter than
-        // the return time 2 u/|a| (u its normal speed away, >= chatter_speed since a slower
-        // one slides): 1/8 of that bound, with |a| <= g + |v|^2/R.
-        for (const RootSpec& r : seg.roots) {
-            if (!r.touching) continue;
-            const int j = r.kind == Root::contact ? r.base : -1;
-            const Vec2 n = support_normal(j);
-            const double u = dot(v_, n);
-            const double radius = j < 0 ? std::numeric_limits<double>::infinity() : big_radius(j);
-            const double curvature = (dot(v_, v_) - u * u) / radius - in_.gravity * n.y;
-            const double back = in_.gravity + dot(v_, v_) / (j < 0 ? in_.radius : big_radius(j));
-            if (u > 0.0 && curvature < 0.0) max_step = std::min(max_step, 0.25 * u / back);
-        }
         std::vector<int> directions;
         for (const RootSpec& r : seg.roots) {
             switch (r.kind) {
@@ -464,14 +553,52 @@ class EventDrivenSolver {
         }
         const bool limited = in_.end_time > 0.0 && stop >= in_.end_time;
         if (limited) stop = in_.end_time;
-        CvodeSession session(&rhs, &seg, t_, y0, rtol, atol);
+        ++result_.segments;
+        if (mode_ == AsperityMode::flight) {
+            // A parabola: its events in closed form, no integration error and no step to
+            // step over a graze (FlightPath).
+            FlightPath path(seg, t_, p_, v_, stop, directions);
+            follow(path, seg, stop, limited, t_, max_step, max_step);
+            return;
+        }
+        // A disc leaving a touching support it can come back to (the gap's second derivative
+        // a = v_t^2/R - g n_y is negative) rises only u^2/(2|a|) above it (u its normal speed
+        // away, >= chatter_speed since a slower one slides) and returns after 2 u/|a|: the
+        // excursion can be smaller than the integration error of a long step, so steps are
+        // held to 1/8 of the return-time bound 2 u/(g + |v|^2/R) (>= |a|) until twice the
+        // return time has passed, after which the disc is back (a root) or higher above the
+        // support than the error; then the segment's own max_step applies.
+        double guard_step = max_step, guard_until = t_;
+        for (const RootSpec& r : seg.roots) {
+            if (!r.touching) continue;
+            const int j = r.kind == Root::contact ? r.base : -1;
+            const Vec2 n = support_normal(j);
+            const double u = dot(v_, n);
+            const double radius = j < 0 ? std::numeric_limits<double>::infinity() : big_radius(j);
+            const double curvature = (dot(v_, v_) - u * u) / radius - in_.gravity * n.y;
+            const double back = in_.gravity + dot(v_, v_) / (j < 0 ? in_.radius : big_radius(j));
+            if (u > 0.0 && curvature < 0.0) {
+                guard_step = std::min(guard_step, 0.25 * u / back);
+                guard_until = std::max(guard_until, t_ + 4.0 * u / -curvature);
+            }
+        }
+        CvodeSession& session = session_for(y0, rtol, atol);
         session.set_root_functions(&roots, directions);
-        session.set_max_step(max_step);
         session.set_stop_time(stop);
         session.set_max_num_steps(10'000'000);
-        ++result_.segments;
+        follow(session, seg, stop, limited, guard_until, guard_step, max_step);
+    }
 
-        std::vector<double> state(y0.size());
+    /// Advances a segment's path (a CvodeSession, or a FlightPath in closed form) from event
+    /// to event, recording samples on the way, until an event ends the segment. Steps are held
+    /// to guard_step until guard_until, then to max_step.
+    template <class Path>
+    void follow(Path& session, const Segment& seg, double stop, bool limited, double guard_until,
+                double guard_step, double max_step) {
+        bool guarded = guard_until > t_ && guard_step < max_step;
+        if constexpr (std::is_same_v<Path, CvodeSession>)
+            session.set_max_step(guarded ? guard_step : max_step);
+        std::vector<double> state(seg.mode == AsperityMode::flight ? 4 : 2);
         auto read = [&] {
             t_ = session.time();
             for (std::size_t i = 0; i < state.size(); ++i)
@@ -487,10 +614,16 @@ class EventDrivenSolver {
         for (;;) {
             while (sampling && next_sample_ <= t_)
                 advance_sample_clock();
-            const double target = sampling ? std::min(next_sample_, stop) : stop;
+            if (guarded && t_ >= guard_until) {
+                if constexpr (std::is_same_v<Path, CvodeSession>) session.set_max_step(max_step);
+                guarded = false;
+            }
+            double target = sampling ? std::min(next_sample_, stop) : stop;
+            if (guarded) target = std::min(target, guard_until);
             const bool root = session.advance(target);
             read();
             if (!root) {
+                if (guarded && t_ >= guard_until && t_ < stop) continue;
                 if (sampling && t_ >= next_sample_ && t_ < stop) {
                     record_sample(false);
                     advance_sample_clock();
@@ -577,6 +710,9 @@ class EventDrivenSolver {
     long sample_index_ = 0;
     bool ended_ = false;
     std::vector<bool> hit_;
+    Segment segment_; ///< the piece being integrated: the CVODE callbacks' user data
+    std::unique_ptr<CvodeSession> two_state_session_,
+        four_state_session_; ///< sliding or substrate; flight
 };
 
 } // namespace

@@ -1,6 +1,10 @@
 // The event-driven reference for a hard disc on an asperity surface (thesis §5.2.3, with the
-// corrected kinematics of oracles/asperity/model.hpp): a hybrid system whose continuous pieces are
-// integrated by SUNDIALS CVODE (Adams, rtol given) and whose events are CVODE root functions.
+// corrected kinematics of oracles/asperity/model.hpp): a hybrid system of continuous pieces and
+// events. A flight is a parabola, taken in closed form: its gaps to the substrate and to the
+// circles of reach are polynomials in time, and an event is the earliest crossing
+// (oracles/asperity/polynomial_crossing.hpp, exact to round-off). Sliding on a disc and on the
+// substrate are integrated by SUNDIALS CVODE (Adams, rtol given; one session per state size,
+// restarted at each piece) with the events as CVODE root functions.
 //
 // Modes and their equations (per unit mass, R_j = r + r_j):
 //   flight            x'' = 0, y'' = -g;

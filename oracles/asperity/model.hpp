@@ -98,7 +98,8 @@ struct AsperityResult {
     double chatter_loss = 0.0;         ///< normal speeds below chatter_speed set to zero [J]
     long lift_offs = 0, transfers = 0, reversals = 0, chatter_ends = 0;
     long segments = 0;     ///< continuous pieces (flights and slides) integrated
-    long solver_steps = 0; ///< CVODE internal steps (event-driven) or fixed steps (stepped)
+    long solver_steps = 0; ///< CVODE internal steps of the integrated pieces (event-driven;
+                           ///< flights are closed-form and take none) or fixed steps (stepped)
 };
 
 /// The disc left the surface: it passed the top of the last (or first) base disc, so no

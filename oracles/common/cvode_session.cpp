@@ -88,6 +88,25 @@ CvodeSession::CvodeSession(CVRhsFn rhs, void* user_data, double t0, std::span<co
 
 CvodeSession::~CvodeSession() = default;
 
+void CvodeSession::restart(double t0, std::span<const double> y0, double relative_tolerance,
+                           std::span<const double> absolute_tolerance) {
+    if (y0.size() != size_ || absolute_tolerance.size() != size_) {
+        throw std::invalid_argument("CvodeSession::restart: a state of " +
+                                    std::to_string(y0.size()) + " and tolerances of " +
+                                    std::to_string(absolute_tolerance.size()) +
+                                    " entries for a session of " + std::to_string(size_));
+    }
+    for (std::size_t i = 0; i < size_; ++i) {
+        N_VGetArrayPointer(state_.get())[i] = y0[i];
+        N_VGetArrayPointer(absolute_tolerance_.get())[i] = absolute_tolerance[i];
+    }
+    time_ = t0;
+    last_message_.clear();
+    check(CVodeReInit(cvode_.get(), t0, state_.get()), "CVodeReInit");
+    check(CVodeSVtolerances(cvode_.get(), relative_tolerance, absolute_tolerance_.get()),
+          "CVodeSVtolerances");
+}
+
 int CvodeSession::check(int flag, const char* function) const {
     return check_cvode_flag(flag, function, last_message_);
 }

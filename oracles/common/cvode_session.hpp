@@ -33,6 +33,15 @@ class CvodeSession {
     CvodeSession(const CvodeSession&) = delete;
     CvodeSession& operator=(const CvodeSession&) = delete;
 
+    /// Starts a new problem of the same size on the same CVODE memory (CVodeReInit: the
+    /// history, step size, order and counters are reset as for a new session; the right-hand
+    /// side, user data and nonlinear solver are kept). Root functions, the stop time and the
+    /// step limits must be set again. Saves the allocations of a new session when many short
+    /// problems follow one another (an event-driven solver's segments).
+    void restart(double t0, std::span<const double> y0, double relative_tolerance,
+                 std::span<const double> absolute_tolerance);
+    std::size_t size() const { return size_; }
+
     /// Root functions g_i(t, y); directions[i] = -1 reports only decreasing crossings, +1
     /// only increasing, 0 both. CVODE never reports a root at t0: a g_i that is exactly zero
     /// there is switched off until it leaves zero (cvRcheck1).
