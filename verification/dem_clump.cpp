@@ -227,3 +227,63 @@ BOOST_AUTO_TEST_CASE(
     dem::Scene<2> scene;
     rejects([&] { scene.hold_clump_rotation(0); }, {"clump 0", "outside"});
 }
+
+// ---------------------------------------------------------------------------------------------
+// The normal stability check of a free clump's member (Clumps::normal_factor). A dumbbell rests
+// its lower member on a plane 0.075 m to the left of its centre of mass: the contact point
+// moves along the normal with the clump's mass there, m* = 1/(1/M + 0.075^2/I) < M, and the
+// leapfrog step is stable for dt < 2 sqrt(m*/k) (undamped). A step between that limit and
+// 2 sqrt(M/k), the limit of the clump's whole mass, is refused; the limit the error names is
+// the bound the kernel uses, 2 sqrt(M f/k) with f = I/(I + M d^2), d = |b| >= 0.075, which lies
+// below the true limit; the same step is accepted when the rotation is held fixed (then the
+// mass along the normal is M), and a step just below the bound is accepted.
+BOOST_AUTO_TEST_CASE(
+    a_free_clump_is_refused_a_step_its_member_contact_cannot_take,
+    *boost::unit_test::description(
+        "a dumbbell touching a plane off its centre of mass: dt between 2 sqrt(m*/k) (m* the "
+        "clump's mass along the normal at the contact) and 2 sqrt(M/k) is refused, naming the "
+        "bound 2 sqrt(M I/(I + M d^2)/k) <= 2 sqrt(m*/k); accepted with the rotation held "
+        "fixed, and just below the bound.")) {
+    constexpr double k = 1e6; // [N/m], undamped
+    const auto scene_of = [&](bool hold) {
+        dem::Scene<2> scene;
+        scene.materials = {elastic(k, 0.0), dem::Material{}}; // the plane rigid: k is the disc's
+        // Members at x = 0 and 0.15 (radius 0.1), the left one 0.05 m lower and 1e-4 m into
+        // the plane y = 0, moving down at 1 m/s: in contact at the first step.
+        const std::vector<dem::ClumpMember> members{{Vec<2>(0.0, 0.0999), 0.1},
+                                                    {Vec<2>(0.15, 0.1499), 0.1}};
+        scene.add_clump(members, 1000.0, Vec<2>(0.0, -1.0), 0.0, 0);
+        if (hold) scene.hold_clump_rotation(0);
+        scene.add_plane(Vec<2>::Zero(), Vec<2>(0.0, 1.0), Vec<2>::Zero(), 1);
+        return scene;
+    };
+    const dem::Scene<2> probe = scene_of(false);
+    const double M = probe.clumps.mass[0], I = probe.clumps.inertia[0];
+    const Vec<2> b = probe.clumps.offset[0];                   // member 0 from the centre of mass
+    BOOST_TEST(within(std::abs(b.x()), 0.075, 1e-12));         // equal members: X at their midpoint
+    const double m_star = 1.0 / (1.0 / M + b.x() * b.x() / I); // (b x n)^2 = b_x^2, n = e_y
+    const double d2 = std::max(b.squaredNorm(), probe.clumps.offset[1].squaredNorm());
+    const double bound = 2.0 * std::sqrt(M * I / (I + M * d2) / k);
+    const double true_limit = 2.0 * std::sqrt(m_star / k), whole = 2.0 * std::sqrt(M / k);
+    BOOST_TEST(bound <= true_limit);
+    BOOST_TEST(true_limit < whole);
+    const auto first_steps = [&](bool hold, double dt) {
+        dem::Scene<2> scene = scene_of(hold);
+        dem::SolverOptions options;
+        options.dt = dt;
+        dem::Solver<2, Frictionless> solver(scene, Frictionless{}, options);
+        for (int n = 0; n < 3; ++n)
+            solver.step();
+    };
+    const double between = 0.5 * (true_limit + whole);
+    try {
+        first_steps(false, between);
+        BOOST_FAIL("a step above the member contact's limit was taken");
+    } catch (const dem::InstabilityError& e) {
+        BOOST_TEST(std::string(e.what()).find("stable limit") != std::string::npos);
+        // the named limit is the bound (sqrt and the series rule: a few ulp)
+        BOOST_TEST(within(e.stable_dt, bound, 1e-12));
+    }
+    BOOST_CHECK_NO_THROW(first_steps(true, between));
+    BOOST_CHECK_NO_THROW(first_steps(false, 0.99 * bound));
+}

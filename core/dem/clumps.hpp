@@ -38,6 +38,12 @@ template <int D> struct Clumps {
     /// contact of the clump has a lever arm <= rho, so the factor is a lower bound of its
     /// tangential mass (a conservative, i.e. smaller, stable step).
     std::vector<double> tangential_factor;
+    /// The same for the normal spring: I / (I + M d^2) with d the largest distance from X to a
+    /// member's centre. A normal force acts along the line through the member's centre, so
+    /// its lever arm about X is at most d and the clump's mass along the normal at a contact,
+    /// 1/(1/M + (b x n)^2/I), is at least M I/(I + M d^2): the normal stability check of a
+    /// member of a free clump uses that mass, not M (which would allow a step too long).
+    std::vector<double> normal_factor;
     /// 1: the clump's rotation is held fixed (Scene::hold_clump_rotation): it translates only,
     /// its torque is ignored and omega = theta = 0 throughout. The constraint's reaction is a
     /// torque at omega = 0, so it does no work and the ledger balances without a term for it.

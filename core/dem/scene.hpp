@@ -93,10 +93,12 @@ template <int D> struct Scene {
             c.count.push_back(int(members.size()));
             c.offset_begin.push_back(int(c.offset.size()));
             double reach = 0.0; // largest distance from the centre of mass to a member's surface
+            double arm = 0.0;   // ... and to a member's centre
             for (const auto& m : members) {
                 const Vec<2> b = m.centre - u.centroid;
                 c.offset.push_back(b);
                 reach = std::max(reach, b.norm() + m.radius);
+                arm = std::max(arm, b.norm());
                 const std::size_t k =
                     particles.add(m.centre, velocity + spin_cross<2>(angular_velocity, b), m.radius,
                                   mass, false, material);
@@ -105,6 +107,7 @@ template <int D> struct Scene {
                 particles.clump[k] = index;
             }
             c.tangential_factor.push_back(inertia / (inertia + mass * reach * reach));
+            c.normal_factor.push_back(inertia / (inertia + mass * arm * arm));
             c.rotation_fixed.push_back(0);
             return std::size_t(index);
         }
@@ -113,8 +116,8 @@ template <int D> struct Scene {
     /// Hold clump `index`'s rotation fixed (thesis §5.4.8, "rolling was restricted"): from
     /// now on it translates only (torque ignored, omega = 0, theta stays as it is, 0 for a
     /// clump not yet run). Its angular velocity and its members' spins are set to 0 and their
-    /// velocities to the clump's V; its tangential stability factor becomes 1 (no rotation:
-    /// the tangential mass is M). Call before the solver is built. Throws
+    /// velocities to the clump's V; its tangential and normal stability factors become 1 (no
+    /// rotation: the mass along any direction is M). Call before the solver is built. Throws
     /// (std::invalid_argument) for an index that names no clump.
     void hold_clump_rotation(std::size_t index) {
         auto& c = clumps;
@@ -124,6 +127,7 @@ template <int D> struct Scene {
         c.rotation_fixed[index] = 1;
         c.angular_velocity[index] = zero_spin<D>();
         c.tangential_factor[index] = 1.0;
+        c.normal_factor[index] = 1.0;
         const std::size_t first = std::size_t(c.first[index]);
         for (std::size_t k = first; k < first + std::size_t(c.count[index]); ++k) {
             particles.velocity[k] = c.velocity[index];

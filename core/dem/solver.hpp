@@ -187,7 +187,7 @@ template <int D, class Model> class Solver {
             if (c.force.tangent_stiffness > 0.0)
                 dt = std::min(dt, critical_time_step(c.force.tangent_stiffness,
                                                      c.force.damping_coefficient,
-                                                     c.pair.effective_mass));
+                                                     normal_stability_mass(c)));
             if constexpr (Model::frictional)
                 dt = std::min(dt, critical_time_step(c.tangential.stiffness,
                                                      c.tangential.damping_coefficient,
@@ -655,9 +655,27 @@ template <int D, class Model> class Solver {
                             p.fixed[sj] ? rigid : p.inertia[sj]};
     }
 
+    /// The mass the normal spring's stability check uses [kg]: the pair's effective mass, a
+    /// member of a free clump counted at M I/(I + M d^2) (Clumps::normal_factor), the least
+    /// mass its clump can present along a normal through the member's centre.
+    double normal_stability_mass(const contact_type& c) const {
+        if (!has_clumps_) return c.pair.effective_mass;
+        const auto& p = scene_.particles;
+        const auto& clumps = scene_.clumps;
+        const auto mass = [&](std::size_t i) {
+            if (p.fixed[i]) return rigid;
+            const int k = p.clump[i];
+            if (k < 0) return p.mass[i];
+            return p.mass[i] * clumps.normal_factor[std::size_t(k)];
+        };
+        const double a = mass(std::size_t(c.particle));
+        const double b = c.kind == PartnerKind::particle ? mass(std::size_t(c.partner)) : rigid;
+        return effective_mass(a, b);
+    }
+
     void check_contact(const contact_type& c) const {
         const auto& p = scene_.particles;
-        const double m_c = c.pair.effective_mass;
+        const double m_c = normal_stability_mass(c);
         if (options_.stability_guard &&
             !step_is_stable(c.force.tangent_stiffness, c.force.damping_coefficient, m_c,
                             options_.dt)) {
@@ -670,7 +688,7 @@ template <int D, class Model> class Solver {
             throw InstabilityError(msg.str(), step_, c.particle, partner_id(c), stable);
         }
         if constexpr (Model::frictional) {
-            const double m_t = tangential_factor(c) * m_c;
+            const double m_t = tangential_factor(c) * c.pair.effective_mass;
             const double eta_t = c.tangential.damping_coefficient;
             if (options_.stability_guard &&
                 !step_is_stable(c.tangential.stiffness, eta_t, m_t, options_.dt)) {
