@@ -106,8 +106,8 @@ demefg_study(asperity.mixed
   LABELS verification QUICK)
 # Asperities with sub-asperities, clumps (thesis §5.4.8, Fig. 5-20 to 5-23): cases/asperity_clumps/
 demefg_study(asperity.clumps
-  "models A1A2, A1B2, B1B2, C1B2 with rotation fixed and free: v_x, dissipation and omega against distance, A1A2 against the hard disc (Fig. 5-20 to 5-23)"
-  LABELS verification)
+  "models A1A2, A1B2, B1B2, C1B2 with rotation fixed and free: v_x, dissipation and omega against distance, A1A2 against the hard disc, the claims over clump geometries (Fig. 5-20 to 5-23)"
+  LABELS verification QUICK)
 
 # One body on a plane with friction and rolling resistance: cases/incline/
 demefg_study(incline.regimes

@@ -455,7 +455,11 @@ ClumpTravel run_clump_travel(const ClumpTravelSetup& s, double sample_interval, 
         if (n % sample_every == 0)
             m.samples.push_back({t, x_n.x(), x_n.y(), v_n.x(), v_n.y(), w_n, ledger.kinetic,
                                  ledger.rotational, potential, ledger.strain, ledger.dashpot});
-        if (x_n.x() > x_last || x_n.x() < x0) { // past the top of the last or first body
+        // Past the top of the last or the first body. The peak start puts the centre of mass on
+        // the first top up to the rounding of the union's centroid (1e-17 m): the first top
+        // counts as passed half a base radius behind it, where a body going back is on its
+        // way off the surface's end, not one that has just started.
+        if (x_n.x() > x_last || x_n.x() < x0 - 0.5 * s.base_radius) {
             slow_since = t;
             m.outcome = TravelOutcome::leaves;
             break;

@@ -10,6 +10,7 @@
 // conservation law, omega = 0 is the constraint's definition.
 #include "cases/asperity/study_tools.hpp"
 #include "cases/asperity_clumps/case.hpp"
+#include "cases/asperity_clumps/geometry_sweep.hpp"
 #include "cases/framework/settings.hpp"
 #include "cases/framework/study.hpp"
 #include "oracles/asperity/event_driven.hpp"
@@ -66,7 +67,7 @@ double vx_at_first_pass(const std::vector<ClumpSample>& s, double x) {
 
 } // namespace
 
-Study asperity_clumps(const StudyOptions&) {
+Study asperity_clumps(const StudyOptions& options) {
     Study s;
     s.title = "Asperities with sub-asperities: clumps (thesis §5.4.8, Fig. 5-20 to 5-23)";
     s.question =
@@ -94,7 +95,10 @@ Study asperity_clumps(const StudyOptions&) {
         "run: max |E_t(t) - E_t(0)| <= 1e-3 E_k(0) at dt_fraction 0.05, the bound of "
         "asperity.energy at the same fraction; the lagged dashpot makes the balance error at "
         "worst first order in dt, so it must fall at order >= 0.8 when dt halves (B1B2 free). "
-        "The fixed-rotation runs keep omega = 0 exactly.";
+        "The fixed-rotation runs keep omega = 0 exactly. The geometry sweep (Fig. 5-20 is not "
+        "in the text: sub-disc ratios and counts varied, from the trough and the peak) reports "
+        "which of the thesis's claims hold for which geometry and asserts only its runs' "
+        "ledgers, to the same bound.";
 
     const double v0 = 0.5;
     // The plain asperity DEM run and the oracle at the asperity defaults; the A1A2 clump run
@@ -416,6 +420,14 @@ Study asperity_clumps(const StudyOptions&) {
                         " v0; the peak start has M g dh more energy, dh = " + fmt(dh) + " m",
                     std::string("in shape (parallel saw-tooth), offset by the start energy")});
 
+    // ---- The claims against the clump geometry (Fig. 5-20 is not in the text) -----------
+    ClumpGeometrySweep sweep = clump_geometry_sweep(options.quick);
+    s.check("the ledger of every run of the geometry sweep balances to 1e-3 E_k(0) (the bound "
+            "of the runs above)",
+            sweep.worst_balance <= 1e-3,
+            "largest " + fmt(sweep.worst_balance) + " over " + std::to_string(sweep.rows_run) +
+                " (geometry, start) rows run");
+
     s.discussion =
         "Distances from the start (rotation fixed, trough start, v0 = 0.5 m/s): A1A2 " +
         fmt(d_a1a2) + " m, A1B2 " + fmt(d_a1b2) + " m, B1B2 " + fmt(d_b1b2) + " m, C1B2 " +
@@ -447,9 +459,10 @@ Study asperity_clumps(const StudyOptions&) {
         " off rho pi r^2 by rounding. Their time_to_rest differ by the rest test (the case's "
         "asks for a contact, `asperity`'s for two adjacent base discs). The clump geometry is "
         "this project's reading of Fig. 5-20 (case card): the distances depend on the sub-disc "
-        "counts and ratios, which are parameters.";
-    s.tables = {std::move(geometry), std::move(runs),   std::move(a1a2),   std::move(passes),
-                std::move(claims),   std::move(curves), std::move(outline)};
+        "counts and ratios, which are parameters. " +
+        sweep.finding + " The sweep took " + fmt(sweep.wall_seconds) + " s on both cores.";
+    s.tables = {std::move(geometry), std::move(runs),        std::move(a1a2),   std::move(passes),
+                std::move(claims),   std::move(sweep.table), std::move(curves), std::move(outline)};
     s.figures = {fig20, fig21, fig22, fig23};
     return s;
 }
