@@ -5,9 +5,10 @@
 // clump geometry (Fig. 5-20). A1A2 from the peak is checked against the hard-disc oracle with
 // the acceptance of asperity.fig_5_7 and against the plain `asperity` DEM run; A1A2 from the
 // trough against the run from the peak; every run's ledger; the thesis's claims stated with
-// our numbers. Nothing asserted is taken from a kernel output alone: the oracle is the
-// event-driven hard disc (oracles/asperity/event_driven.hpp), the ledger's balance is a
-// conservation law, omega = 0 is the constraint's definition.
+// our numbers, and over a grid of clump geometries (geometry_sweep.hpp). Nothing asserted is
+// taken from a kernel output alone: the oracle is the event-driven hard disc
+// (oracles/asperity/event_driven.hpp), the ledger's balance is a conservation law, omega = 0
+// is the constraint's definition.
 #include "cases/asperity/study_tools.hpp"
 #include "cases/asperity_clumps/case.hpp"
 #include "cases/asperity_clumps/geometry_sweep.hpp"
