@@ -1,7 +1,8 @@
 // Asperity study 1, `asperity.fig_5_7`: horizontal velocity against distance for
 // v0 = 0.3, 0.5, 1.0 m/s (thesis Fig. 5-7, §5.3), DEM at the thesis stiffness against the
 // hard disc: RMS error of vx over the first second, rest valleys. Oracle: event-driven hard
-// disc by CVODE (rtol 1e-10), e = Antypov-Elliott(sqrt(6) beta_n), same sample instants.
+// disc (closed-form flights, CVODE slides at rtol 1e-10), e = Antypov-Elliott(sqrt(6) beta_n), same
+// sample instants.
 #include "cases/asperity/study_tools.hpp"
 #include "cases/framework/study.hpp"
 
@@ -19,7 +20,8 @@ Study asperity_fig_5_7(const StudyOptions&) {
     s.question = "Does the Hertz DEM at the thesis stiffness (G = 100 GPa) reproduce the hard-disc "
                  "travel for v0 = 0.3, 0.5 and 1.0 m/s: the saw-tooth of vx against distance, "
                  "the rest valley, the distance?";
-    s.oracle = "Event-driven hard disc by CVODE (rtol 1e-10, chattering ended below 1e-5 m/s), "
+    s.oracle = "Event-driven hard disc (flights in closed form, slides by CVODE at rtol 1e-10, "
+               "chattering ended below 1e-5 m/s), "
                "e = Antypov-Elliott(sqrt(6) beta_n); the same sample instants as the DEM.";
     s.acceptance =
         "Over the first second (five base discs at 0.5 m/s) the RMS of vx_dem - vx_oracle is "

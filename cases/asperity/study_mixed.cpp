@@ -64,7 +64,8 @@ Study asperity_mixed(const StudyOptions& options) {
                  "collision angle (Fig. 5-18), and how often does the disc come to rest in the "
                  "valley of the largest collision angle, against its relative position L_r "
                  "(eq. 5.45, Fig. 5-19)? Do the hard disc and the DEM agree, and where not, why?";
-    s.oracle = "Event-driven hard disc by CVODE (rtol 1e-10, e = Antypov-Elliott(sqrt(6) "
+    s.oracle = "Event-driven hard disc (flights in closed form, slides by CVODE at rtol 1e-10, e = "
+               "Antypov-Elliott(sqrt(6) "
                "beta_n)); the valley geometry (oracles/asperity/profile.hpp) bounds every first "
                "contact's angle.";
     s.acceptance =

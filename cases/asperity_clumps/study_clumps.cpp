@@ -78,7 +78,8 @@ Study asperity_clumps(const StudyOptions& options) {
         "the hard-disc oracle, and the trough start the peak start? Do the thesis's claims "
         "hold: denser sub-asperities travel shorter (C1B2 about a tenth of A1A2), and with free "
         "rotation C1B2 travels farther than B1B2?";
-    s.oracle = "Event-driven hard disc by CVODE (rtol 1e-10, chattering ended below 1e-5 m/s), e "
+    s.oracle = "Event-driven hard disc (flights in closed form, slides by CVODE at rtol 1e-10, "
+               "chattering ended below 1e-5 m/s), e "
                "= Antypov-Elliott(sqrt(6) beta_n), for A1A2 (a disc on discs); the energy "
                "ledger's conservation law E_t = E_k + E_r + E_s + U + E_beta = const (thesis "
                "eq. 5.39-5.41) for every model; omega = 0 for a clump held fixed.";
