@@ -146,3 +146,9 @@ demefg_study(dem.clump_mass
 demefg_study(dem.clump_impact
   "clumps in contact: dumbbell impact against the impulse oracle in k, two clumps colliding, the ledger with friction, a clump at rest"
   LABELS verification)
+
+# Other codes against the oracles (issue 14): cases/crosscode/. Label crosscode, not
+# verification: the test needs the peer installed and is skipped when it is not.
+demefg_study(crosscode.restitution
+  "LAMMPS gran/hooke, gran/hertz/history and granular (hooke, hertz, hertz/material x velocity, mass_velocity, viscoelastic, tsuji, limit_damping) on the restitution oracles, sphere on a wall and two spheres"
+  LABELS crosscode TIMEOUT 600)

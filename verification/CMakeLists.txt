@@ -1,7 +1,8 @@
 # Boost.Test programs. Every test program carries CTest labels:
 #   unit (fast, one component), verification (oracle-kernel comparisons and convergence
 #   orders), geometry (CGAL cross-checks, also verification), stress (stability and bad
-#   input), bench (benchmarks; excluded from the default test command).
+#   input), bench (benchmarks; excluded from the default test command), crosscode (other codes
+#   on our oracles, cases/crosscode/; skipped when the peer is not installed).
 #
 # demefg_add_test(NAME SOURCES a.cpp [b.cpp] LABELS unit [stress] LIBS demefg_core ...
 #                 [TIMEOUT s] [NO_TEST: build the program, add its tests separately])
@@ -56,6 +57,9 @@ foreach(_id IN LISTS _study_ids)
   set_tests_properties(study.${_id} PROPERTIES LABELS "${_labels}")
   if(_timeout)
     set_tests_properties(study.${_id} PROPERTIES TIMEOUT ${_timeout})
+  endif()
+  if("crosscode" IN_LIST _labels) # a peer code that is not installed: skipped, not passed
+    set_tests_properties(study.${_id} PROPERTIES SKIP_REGULAR_EXPRESSION "is not installed \\(")
   endif()
 endforeach()
 
