@@ -152,3 +152,6 @@ demefg_study(dem.clump_impact
 demefg_study(crosscode.restitution
   "LAMMPS gran/hooke, gran/hertz/history and granular (hooke, hertz, hertz/material x velocity, mass_velocity, viscoelastic, tsuji, limit_damping) on the restitution oracles, sphere on a wall and two spheres"
   LABELS crosscode TIMEOUT 600)
+demefg_study(crosscode.liggghts_restitution
+  "LIGGGHTS gran model hooke and hertz, limitForce off and on, on the restitution oracles, sphere on a wall and two spheres"
+  LABELS crosscode TIMEOUT 600)

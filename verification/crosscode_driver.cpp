@@ -18,8 +18,8 @@ namespace {
 using namespace demefg::cases::crosscode;
 namespace utf = boost::unit_test;
 
-const std::optional<LammpsInstallation>& lammps() {
-    static const std::optional<LammpsInstallation> installed = find_lammps();
+const std::optional<PeerProgram>& lammps() {
+    static const std::optional<PeerProgram> installed = find_lammps();
     return installed;
 }
 

@@ -1,12 +1,14 @@
 // LAMMPS driver: see lammps_driver.hpp.
 #include "cases/crosscode/lammps_driver.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -20,8 +22,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* result_marker = "demefg-result";
-constexpr const char* version_banner =
+constexpr const char* lammps_banner =
     "Large-scale Atomic/Molecular Massively Parallel Simulator - ";
+constexpr const char* liggghts_banner = "LIGGGHTS (Version ";
 
 /// Single-quoted for /bin/sh.
 std::string shell_quoted(const std::string& text) {
@@ -46,12 +49,14 @@ std::string command_output(const std::string& command) {
     return output;
 }
 
-/// The version after LAMMPS's banner in `lmp -h`, or empty if the banner is not there.
-std::string version_from_help(const std::string& help) {
-    const auto at = help.find(version_banner);
+/// The version after a banner in `PROGRAM -h`, up to `end` or the end of its line; empty if
+/// the banner is not there.
+std::string version_from_help(const std::string& help, const std::string& banner, char end) {
+    const auto at = help.find(banner);
     if (at == std::string::npos) return {};
-    const auto begin = at + std::string(version_banner).size();
-    return help.substr(begin, help.find('\n', begin) - begin);
+    const auto begin = at + banner.size();
+    const auto stop = std::min(help.find('\n', begin), help.find(end, begin));
+    return help.substr(begin, stop - begin);
 }
 
 bool is_executable(const fs::path& p) {
@@ -110,34 +115,47 @@ std::string exit_description(int status) {
     return "exited with status " + std::to_string(WEXITSTATUS(status));
 }
 
-} // namespace
-
-std::optional<LammpsInstallation> find_lammps() {
+/// The first program of `names` on PATH whose `-h` shows `banner`.
+std::optional<PeerProgram> find_peer(const std::string& peer,
+                                     std::initializer_list<const char*> names,
+                                     const std::string& banner, char end) {
     const char* path = std::getenv("PATH");
     if (!path) return std::nullopt;
-    for (const char* name : {"lmp", "lmp_serial"}) {
+    for (const char* name : names) {
         std::istringstream dirs(path);
         std::string dir;
         while (std::getline(dirs, dir, ':')) {
             if (dir.empty()) continue;
             const fs::path candidate = fs::path(dir) / name;
             if (!is_executable(candidate)) continue;
-            const std::string version =
-                version_from_help(command_output(shell_quoted(candidate.string()) + " -h"));
-            if (!version.empty()) return LammpsInstallation{candidate, version};
+            const std::string version = version_from_help(
+                command_output(shell_quoted(candidate.string()) + " -log none -h"), banner, end);
+            if (!version.empty()) return PeerProgram{peer, candidate, version};
         }
     }
     return std::nullopt;
 }
 
-std::string print_result_command(const std::map<std::string, std::string>& expressions) {
-    std::string line = std::string("print \"") + result_marker;
-    for (const auto& [name, expression] : expressions)
-        line += " " + name + " $(" + expression + ":%.17g)";
-    return line + "\" file " + result_file_placeholder + "\n";
+} // namespace
+
+std::optional<PeerProgram> find_lammps() {
+    return find_peer("LAMMPS", {"lmp", "lmp_serial"}, lammps_banner, '\n');
 }
 
-std::vector<PeerResult> run_lammps_decks(const LammpsInstallation& lammps,
+std::optional<PeerProgram> find_liggghts() {
+    return find_peer("LIGGGHTS", {"liggghts"}, liggghts_banner, ',');
+}
+
+std::string print_result_command(const std::map<std::string, std::string>& expressions) {
+    std::string commands, line = std::string("print \"") + result_marker;
+    for (const auto& [name, expression] : expressions) {
+        commands += "variable demefg_" + name + " equal " + expression + "\n";
+        line += " " + name + " ${demefg_" + name + "}";
+    }
+    return commands + line + "\" file " + result_file_placeholder + "\n";
+}
+
+std::vector<PeerResult> run_lammps_decks(const PeerProgram& lammps,
                                          const std::vector<LammpsDeck>& decks,
                                          const fs::path& scratch) {
     if (scratch.string().find_first_of(" \t\"'") != std::string::npos)
@@ -175,7 +193,8 @@ std::vector<PeerResult> run_lammps_decks(const LammpsInstallation& lammps,
         std::string why = error_line(read_text(dir / "log.lammps"));
         if (why.empty()) why = error_line(read_text(dir / "output"));
         if (why.empty())
-            why = "lmp " + exit_description(status) + " without writing the deck's result";
+            why = lammps.executable.filename().string() + " " + exit_description(status) +
+                  " without writing the deck's result";
         results[j].failure = why;
         next = j + 1;
     }

@@ -1,5 +1,5 @@
-// LAMMPS restitution configurations and their oracles: see restitution_configs.hpp.
-#include "cases/crosscode/restitution_configs.hpp"
+// LAMMPS restitution configurations and their oracles: see lammps_restitution.hpp.
+#include "cases/crosscode/lammps_restitution.hpp"
 
 #include "cases/framework/study.hpp"
 
@@ -33,10 +33,6 @@ double same_material_effective_modulus(const Bead& b, ModulusReading reading) {
         break;
     }
     return E / (2.0 * (1.0 - nu * nu));
-}
-
-double bead_mass(const Bead& b) {
-    return b.density * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
 }
 
 std::string number(double x) {
@@ -207,49 +203,34 @@ OracleAnswer restitution_oracle(const Configuration& c) {
 LammpsDeck restitution_deck(const Configuration& c, double dt, double run_time) {
     const Bead& b = c.bead;
     const bool wall = c.geometry == Geometry::sphere_on_wall;
-    const double V = b.impact_speed, R = b.radius;
-    const double gap = 0.5 * V * dt;
-    const double extent = 3.0 * R + V * run_time; // the box holds the whole travel [m]
+    const double extent = box_extent(b, run_time);
     const long steps = std::lround(std::ceil(run_time / dt));
     const LammpsOption& o = c.option;
     const std::string limit = o.limit_damping ? " limit_damping" : "";
     const std::string damping = number(lammps_damping_coefficient(c));
     // Tangential stiffness, damping and friction zero: a purely normal contact.
-    std::string model; // granular: normal model and its coefficients, tangential, damping
+    std::string model; // the normal model, its coefficients, tangential, damping
     if (o.style == "granular") {
-        model = o.normal + " " +
-                (o.normal == "hooke" ? number(b.hooke_stiffness) + " " + damping
-                 : o.normal == "hertz"
-                     ? number(b.hertz_stiffness) + " " + damping
-                     : number(b.youngs_modulus) + " " + damping + " " + number(b.poisson_ratio)) +
-                " tangential linear_nohistory 0 0 damping " + o.damping + limit;
-    } else {
+        const std::string coefficients =
+            o.normal == "hooke" ? number(b.hooke_stiffness) + " " + damping
+            : o.normal == "hertz"
+                ? number(b.hertz_stiffness) + " " + damping
+                : number(b.youngs_modulus) + " " + damping + " " + number(b.poisson_ratio);
+        model = o.normal + " " + coefficients + " tangential linear_nohistory 0 0 damping " +
+                o.damping + limit;
+    } else { // Kn Kt gamma_n gamma_t xmu dampflag
         const double k = o.style == "gran/hooke" ? b.hooke_stiffness : b.hertz_stiffness;
-        model =
-            number(k) + " 0 " + damping + " 0 0 0" + limit; // Kn Kt gamma_n gamma_t xmu dampflag
+        model = number(k) + " 0 " + damping + " 0 0 0" + limit;
     }
-    std::string d;
-    d += "units si\natom_style sphere\natom_modify map array\ndimension 3\nboundary f f f\n";
+    std::string d = "units si\natom_style sphere\natom_modify map array\ndimension 3\n"
+                    "boundary f f f\n";
     d += "region box block " + number(-extent) + " " + number(extent) + " " + number(-extent) +
-         " " + number(extent) + " " + number(wall ? -R : -extent) + " " + number(extent) +
+         " " + number(extent) + " " + number(wall ? -b.radius : -extent) + " " + number(extent) +
          " units box\ncreate_box 1 box\n";
-    if (wall) {
-        d += "create_atoms 1 single 0 0 " + number(R + gap) + " units box\n";
-    } else {
-        d += "create_atoms 1 single 0 0 " + number(-(R + gap / 2)) + " units box\n";
-        d += "create_atoms 1 single 0 0 " + number(R + gap / 2) + " units box\n";
-    }
-    d += "set atom * diameter " + number(2 * R) + " density " + number(b.density) + "\n";
-    d += "velocity all set 0 0 0 units box\n";
-    if (wall) {
-        d += "set atom 1 vz " + number(-V) + "\n";
-    } else {
-        d += "set atom 1 vz " + number(V / 2) + "\nset atom 2 vz " + number(-V / 2) + "\n";
-    }
+    d += bead_commands(c.geometry, b, 0.5 * b.impact_speed * dt);
     d += "comm_modify vel yes\n";
     if (wall) {
-        d += "pair_style none\n";
-        d += "fix wall all wall/gran " +
+        d += "pair_style none\nfix wall all wall/gran " +
              (o.style == "granular" ? "granular " + model : o.style.substr(5) + " " + model) +
              " zplane 0.0 NULL\n";
     } else if (o.style == "granular") {
@@ -257,22 +238,33 @@ LammpsDeck restitution_deck(const Configuration& c, double dt, double run_time) 
     } else {
         d += "pair_style " + o.style + " " + model + "\npair_coeff * *\n";
     }
-    d += "fix integrate all nve/sphere\n";
-    d += "timestep " + number(dt) + "\nthermo 0\nrun " + std::to_string(steps) + "\n";
-    d += wall ? print_result_command({{"v1", "vz[1]"}, {"z1", "z[1]"}})
-              : print_result_command(
-                    {{"v1", "vz[1]"}, {"v2", "vz[2]"}, {"z1", "z[1]"}, {"z2", "z[2]"}});
-    return {c.option.name() + (wall ? " wall" : " pair") + " level " + fmt(c.level) + " dt " +
+    d += "fix integrate all nve/sphere\ntimestep " + number(dt) + "\nthermo 0\nrun " +
+         std::to_string(steps) + "\n";
+    d += rebound_print_command(c.geometry);
+    return {o.name() + " " + geometry_name(c.geometry) + " level " + fmt(c.level) + " dt " +
                 fmt(dt),
             d};
 }
 
-MeasuredRebound measured_rebound(const Configuration& c, const PeerResult& result) {
-    const double V = c.bead.impact_speed, R = c.bead.radius;
-    const auto& v = result.values;
-    if (c.geometry == Geometry::sphere_on_wall) // approached at -V
-        return {v.at("v1") / V, v.at("z1") - R};
-    return {(v.at("v2") - v.at("v1")) / V, v.at("z2") - v.at("z1") - 2.0 * R};
+Comparison lammps_comparison(const Configuration& c) {
+    constexpr double steps_per_contact = 2000.0; // the coarsest dt = t_c0 / 2000
+    constexpr double run_contact_times = 4.0;    // zeta = 0.9 lasts 2.3 t_c0
+    Comparison cmp;
+    cmp.option = c.option.name();
+    cmp.geometry = c.geometry;
+    cmp.level = c.level;
+    cmp.bead = c.bead;
+    try {
+        cmp.oracle = restitution_oracle(c);
+        for (const Reading& r : alternative_readings(c))
+            cmp.readings.emplace_back(r.formula, restitution_oracle(r.configuration));
+    } catch (const std::exception& e) {
+        cmp.oracle_failure = e.what();
+    }
+    const double t_c0 = contact_scales(c).contact_duration;
+    cmp.dt = t_c0 / steps_per_contact;
+    cmp.run_time = run_contact_times * t_c0;
+    return cmp;
 }
 
 } // namespace demefg::cases::crosscode

@@ -34,6 +34,7 @@
 // would not be a damping coefficient).
 #pragma once
 
+#include "cases/crosscode/comparison.hpp"
 #include "cases/crosscode/lammps_driver.hpp"
 
 #include <string>
@@ -41,7 +42,6 @@
 
 namespace demefg::cases::crosscode {
 
-enum class Geometry { sphere_on_wall, sphere_pair };
 enum class NormalLaw { linear, hertz };
 
 /// One LAMMPS normal-contact/damping option.
@@ -59,17 +59,6 @@ struct LammpsOption {
 
 /// Every option of the study, gran/* first.
 std::vector<LammpsOption> restitution_options();
-
-/// The physical inputs shared by every configuration (SI).
-struct Bead {
-    double radius = 0.005;         ///< R [m]
-    double density = 2600.0;       ///< [kg/m^3]
-    double impact_speed = 1.0;     ///< relative normal speed V [m/s]
-    double hooke_stiffness = 1e4;  ///< k_n of the linear options [N/m]
-    double hertz_stiffness = 1e8;  ///< k_n of gran/hertz/history and granular hertz [Pa]
-    double youngs_modulus = 1.5e8; ///< E of hertz/material [Pa]
-    double poisson_ratio = 0.3;    ///< nu of hertz/material
-};
 
 /// How E_eff of `hertz/material` is formed for one material: the documented mixing rule
 /// (E/(2(1 - nu^2)), pair_granular.rst and fix_wall_gran.rst), the form pair_granular.rst also
@@ -112,22 +101,14 @@ ContactScales contact_scales(const Configuration& c);
 double lammps_damping_coefficient(const Configuration& c);
 
 /// Our oracle for the law the documentation states, or none where our library has none.
-struct OracleAnswer {
-    bool available = false;
-    double restitution = 0.0; ///< e
-    std::string law;          ///< the oracle and its input, e.g. "Kawaguchi, zeta = 0.3"
-};
 OracleAnswer restitution_oracle(const Configuration& c);
 
-/// The deck: the bead(s) a gap of V dt/2 from contact, run for `run_time` [s] at `dt` [s], then
-/// the printed velocities and positions (result names: v1, v2, z1, z2; v2, z2 for the pair).
+/// The deck: the bead(s) a gap of V dt/2 from contact (comparison.hpp's bead_commands), run for
+/// `run_time` [s] at `dt` [s], then the printed rebound (rebound_print_command).
 LammpsDeck restitution_deck(const Configuration& c, double dt, double run_time);
 
-/// e and the end separation [m] (> 0: the contact is over) from a deck's printed values.
-struct MeasuredRebound {
-    double restitution;
-    double separation;
-};
-MeasuredRebound measured_rebound(const Configuration& c, const PeerResult& result);
+/// The comparison of one configuration: its oracle, the other readings, dt = t_c0/2000 and a
+/// run of 4 t_c0 (t_c0 the undamped contact duration).
+Comparison lammps_comparison(const Configuration& c);
 
 } // namespace demefg::cases::crosscode
