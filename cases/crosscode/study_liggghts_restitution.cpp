@@ -17,6 +17,7 @@
 #include "cases/crosscode/liggghts_restitution.hpp"
 #include "cases/framework/study.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -24,6 +25,45 @@
 namespace demefg::cases {
 
 using namespace crosscode;
+
+namespace {
+
+/// coefficientRestitution is given e: the largest gap between the e given and the e LIGGGHTS
+/// gives, without and with limitForce.
+std::string given_restitution_findings(const std::vector<Comparison>& comparisons,
+                                       const std::vector<Outcome>& outcomes) {
+    std::string text;
+    bool limited_exceed = true; // every limitForce run rebounds above its e
+    for (std::size_t i = 0; i < comparisons.size(); ++i)
+        if (outcomes[i].measured() && comparisons[i].option.find("limitForce") != std::string::npos)
+            limited_exceed = limited_exceed && outcomes[i].e[dt_count - 1] > comparisons[i].level;
+    for (bool limited : {false, true}) {
+        double worst_gap = -1.0;
+        std::string worst;
+        for (std::size_t i = 0; i < comparisons.size(); ++i) {
+            const Comparison& c = comparisons[i];
+            const Outcome& o = outcomes[i];
+            const double e = o.e[dt_count - 1];
+            if (!o.measured() || (c.option.find("limitForce") != std::string::npos) != limited ||
+                std::abs(e - c.level) <= worst_gap)
+                continue;
+            worst_gap = std::abs(e - c.level);
+            worst = std::string(limited ? "with" : "without") + " limitForce, " + c.option + " (" +
+                    geometry_name(c.geometry) + "): e = " + fmt(c.level) + " given, " +
+                    fmt(e, "%.5f") + " obtained";
+        }
+        if (!worst.empty()) text += (text.empty() ? "" : "; ") + worst;
+    }
+    if (text.empty()) return {};
+    text = "\n\ncoefficientRestitution e against the e LIGGGHTS gives, largest gaps: " + text + ".";
+    if (limited_exceed)
+        text += " Every limitForce run rebounds above its e: limitForce clips the attractive end "
+                "of the contact, which the damping derived from e does not account for (our "
+                "no-tension oracle gives the same).";
+    return text;
+}
+
+} // namespace
 
 Study crosscode_liggghts_restitution(const StudyOptions& options) {
     Study s;
@@ -70,7 +110,8 @@ Study crosscode_liggghts_restitution(const StudyOptions& options) {
     s.tables.push_back(
         comparison_table("crosscode_restitution_liggghts", *liggghts, comparisons, outcomes));
     add_comparison_checks(s, "LIGGGHTS", comparisons);
-    s.discussion = verdict_findings(*liggghts, comparisons, outcomes, seconds);
+    s.discussion = verdict_findings(*liggghts, comparisons, outcomes, seconds) +
+                   given_restitution_findings(comparisons, outcomes);
     return s;
 }
 
