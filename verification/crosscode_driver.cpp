@@ -8,6 +8,7 @@
 
 #include "cases/crosscode/lammps_driver.hpp"
 
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -50,8 +51,9 @@ BOOST_AUTO_TEST_CASE(a_refused_deck_is_recorded_with_its_error_line_and_the_next
     const std::vector<LammpsDeck> decks = {printing_deck("first"),
                                            {"refused", "no_such_lammps_command 1 2 3\n"},
                                            printing_deck("third")};
-    const auto results =
-        run_lammps_decks(*lammps(), decks, demefg::verification::scratch_folder("refused"));
+    const auto scratch = demefg::verification::scratch_folder("refused");
+    const auto results = run_lammps_decks(*lammps(), decks, scratch);
+    std::filesystem::remove_all(scratch);
     BOOST_REQUIRE_EQUAL(results.size(), 3u);
     BOOST_TEST(results[0].ok());
     BOOST_TEST(results[0].values.at("x") == 2.0);
@@ -65,8 +67,9 @@ BOOST_AUTO_TEST_CASE(a_refused_deck_is_recorded_with_its_error_line_and_the_next
 BOOST_AUTO_TEST_CASE(a_deck_that_prints_no_result_is_a_failure_not_a_number,
                      *utf::description("a deck that ends without its result line is a failure") *
                          utf::precondition(peer_installed)) {
-    const auto results = run_lammps_decks(*lammps(), {{"silent", "variable a equal 1\n"}},
-                                          demefg::verification::scratch_folder("silent"));
+    const auto scratch = demefg::verification::scratch_folder("silent");
+    const auto results = run_lammps_decks(*lammps(), {{"silent", "variable a equal 1\n"}}, scratch);
+    std::filesystem::remove_all(scratch);
     BOOST_REQUIRE_EQUAL(results.size(), 1u);
     BOOST_TEST(!results[0].ok());
     BOOST_TEST(results[0].values.empty());
