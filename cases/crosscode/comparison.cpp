@@ -219,7 +219,7 @@ std::string verdict_findings(const PeerProgram& peer, const std::vector<Comparis
 std::string not_installed_line(const std::string& peer_name, const std::string& programs,
                                const std::string& package) {
     return peer_name + " is not installed (" + programs +
-           " not on PATH): the comparison did "
+           ": not found on PATH): the comparison did "
            "not run; `apt-get install " +
            package + "` enables it.";
 }

@@ -131,7 +131,7 @@ Study crosscode_restitution(const StudyOptions& options) {
     const auto lammps = find_lammps();
     if (!lammps) {
         const std::string line =
-            not_installed_line("LAMMPS", "neither lmp nor lmp_serial", "lammps");
+            not_installed_line("LAMMPS", "lmp and lmp_serial", "lammps");
         std::cerr << "crosscode.restitution: " << line << "\n";
         s.discussion = line;
         s.check("LAMMPS's absence is stated and nothing is run", true, line);
