@@ -9,7 +9,12 @@
 #include "oracles/asperity/polynomial_crossing.hpp"
 #include "oracles/asperity/stepped.hpp"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 using namespace demefg::oracle;
 
@@ -194,4 +199,56 @@ BOOST_AUTO_TEST_CASE(
     const Quartic p{0.0, -1.0, 1.0, 0.0, 0.0};
     BOOST_TEST(!first_crossing(p, -1, 10.0).has_value());
     BOOST_TEST(first_crossing(p, +1, 10.0).value() == 1.0, boost::test_tools::tolerance(1e-13));
+}
+
+BOOST_AUTO_TEST_CASE(
+    a_slide_that_turns_back_follows_the_pendulum_equation,
+    *boost::unit_test::description(
+        "a disc on the side of a base disc moving up it too slowly to reach the top turns back "
+        "(one reversal) and slides down until it meets the next disc: its sampled angle follows "
+        "R g'' = -g cos g integrated independently (GSL rk8pd, 1e-13) to 1e-9 rad, through the "
+        "turn, where the closed form's time integral is singular.")) {
+    AsperityInput in = thesis_input(0.0, 0.5);
+    in.surface = even_asperity_surface(20, 0.05, 1.0); // edge gaps r_b: the valley angle 1.355
+    const int j = 5;
+    const double R = in.radius + 0.05, xj = in.surface.centre_x[j];
+    const double g0 = 1.40, w0 = 0.5; // [rad], [rad/s]: a = w0^2 + k sin g0 < k, turns back
+    in.start_x = xj + R * std::cos(g0);
+    in.start_y = R * std::sin(g0);
+    in.start_vx = -R * w0 * std::sin(g0);
+    in.start_vy = R * w0 * std::cos(g0);
+    in.sample_interval = 1e-3;
+    in.end_time = 0.25; // [s]: the turn is at ~0.07 s, disc 6 (angle 1.355) at ~0.2 s
+    const AsperityResult r = solve_asperity_event_driven(in);
+    BOOST_TEST(r.reversals == 1);
+    // The reference: the pendulum on the circle, y = (g, g').
+    struct Pendulum {
+        double g_over_R;
+    } p{g / R};
+    gsl_odeiv2_system sys{[](double, const double y[], double f[], void* q) -> int {
+                              f[0] = y[1];
+                              f[1] = -static_cast<Pendulum*>(q)->g_over_R * std::cos(y[0]);
+                              return GSL_SUCCESS;
+                          },
+                          nullptr, 2, &p};
+    std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> driver(
+        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-13, 1e-13),
+        &gsl_odeiv2_driver_free);
+    double t = 0.0, y[2] = {g0, w0}, worst = 0.0;
+    int compared = 0;
+    for (const AsperitySample& s : r.samples) {
+        // from the first sliding sample (the one at t = 0 precedes the start's contact
+        // resolution) until it meets disc 6
+        if (s.mode != AsperityMode::sliding || s.base != j) {
+            if (compared > 0) break;
+            continue;
+        }
+        BOOST_REQUIRE(gsl_odeiv2_driver_apply(driver.get(), &t, s.time, y) == GSL_SUCCESS);
+        worst = std::max(worst, std::abs(std::atan2(s.y, s.x - xj) - y[0]));
+        ++compared;
+    }
+    BOOST_TEST(compared > 150); // through the turn and most of the way back
+    // rk8pd at 1e-13 and the closed form's quadrature at 1e-13 over ~0.2 s: 1e-9 rad leaves
+    // three orders for the reference's accumulated error
+    BOOST_TEST(worst < 1e-9);
 }

@@ -1,8 +1,10 @@
 // Asperity study 6, `asperity.reference_numerics`: work-precision of the references: the
-// event-driven oracle's error against wall time over CVODE tolerances, its dependence on the
-// chattering threshold, and the thesis's stepped algorithm (eq. 5.4-5.38, corrected) against
-// dt. Oracle: the event-driven oracle at rtol 1e-13 and chatter speed 1e-6 m/s as references
-// of themselves.
+// event-driven oracle over its tolerance (its flights and slides are closed-form, so rtol sets
+// only the touch tolerance 100 rtol R within which a support counts as touched and the disc
+// is put onto it; the energy ledger shows what that costs), its dependence on the chattering
+// threshold, and the thesis's stepped algorithm (eq. 5.4-5.38, corrected) against dt.
+// Oracles: the ledger's conservation; the event-driven oracle at rtol 1e-13 and chatter speed
+// 1e-6 m/s as references of themselves.
 #include "cases/asperity/study_tools.hpp"
 #include "cases/framework/study.hpp"
 
@@ -20,15 +22,19 @@ using namespace asperity_tools;
 
 Study asperity_reference_numerics(const StudyOptions& options) {
     Study s;
-    s.title = "Work-precision of the references: CVODE tolerance, chattering threshold, the "
+    s.title = "Work-precision of the references: touch tolerance, chattering threshold, the "
               "thesis's stepped algorithm";
-    s.question = "How accurate and how fast is the event-driven oracle over CVODE tolerances, "
+    s.question = "How accurate and how fast is the event-driven oracle over its tolerance, "
                  "how does its answer depend on the chattering threshold, and does the thesis's "
                  "fixed-step algorithm (eq. 5.4-5.38, corrected) converge to it?";
-    s.oracle = "The event-driven oracle at rtol 1e-13 (tolerance sweep) and at chatter speed "
-               "1e-6 m/s (threshold sweep) as references of themselves; the stepped algorithm "
-               "against the event-driven solution.";
-    s.acceptance = "rtol: the error of x at 5 s falls with rtol, observed order in [0.5, 1.5]. "
+    s.oracle = "The ledger's conservation (the energy lost must equal the collision and "
+               "chatter losses booked); the event-driven oracle at rtol 1e-13 (tolerance sweep) "
+               "and at chatter speed 1e-6 m/s (threshold sweep) as references of themselves; "
+               "the stepped algorithm against the event-driven solution.";
+    s.acceptance = "rtol: flights and slides are closed-form, rtol sets only the touch "
+                   "tolerance 100 rtol R; putting the disc onto a support within it moves its "
+                   "potential energy by up to m g 100 rtol R unbooked, so the ledger's imbalance "
+                   "falls with rtol at observed order in [0.5, 1.5]. "
                    "Chatter threshold: time_to_rest error order in [0.6, 1.5] (the neglected "
                    "Zeno tail lasts ~ threshold / g). Stepped algorithm: RMS vx error over 2 s, "
                    "order in [0.8, 2.3]: its arcs (frozen angular acceleration) and chords are "
@@ -56,7 +62,7 @@ Study asperity_reference_numerics(const StudyOptions& options) {
     // Looser than 1e-6 the oracle can miss the valley contact of a slide (the disc then
     // rolls back over the first base disc): the sweep starts at 1e-6.
     std::vector<double> rtols = {1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
-    std::vector<double> rt_used, rt_err;
+    std::vector<double> rt_used, rt_err, rt_x;
     for (double rtol : rtols) {
         in.relative_tolerance = rtol;
         const auto tb = std::chrono::steady_clock::now();
@@ -67,17 +73,18 @@ Study asperity_reference_numerics(const StudyOptions& options) {
         tol.add_row({rtol, ex, std::abs(r.time_to_rest - ref.time_to_rest), balance,
                      (long long)r.solver_steps, wall});
         rt_used.push_back(rtol);
-        rt_err.push_back(std::max(ex, 1e-16));
+        rt_err.push_back(std::max(std::abs(balance), 1e-300));
+        rt_x.push_back(ex);
     }
-    // The reference at rtol 1e-13 carries a global error of ~1e3 rtol of the travel.
-    s.convergence({"oracle x(5 s) against rtol",
+    // Conservation: the imbalance's reference is zero.
+    s.convergence({"oracle ledger imbalance against rtol (touch tolerance 100 rtol R)",
                    rt_used,
                    rt_err,
                    1.0,
-                   1e3 * 1e-13 * std::abs(x_at(ref)),
+                   0.0,
                    {}});
     const double order_rtol = observed_order(rt_used, rt_err);
-    s.check("oracle x(5 s) error against rtol: order in [0.5, 1.5]",
+    s.check("oracle ledger imbalance against rtol: order in [0.5, 1.5]",
             order_rtol >= 0.5 && order_rtol <= 1.5, "order " + fmt(order_rtol, "%.3f"));
 
     Table chat;
@@ -170,19 +177,21 @@ Study asperity_reference_numerics(const StudyOptions& options) {
 
     Figure wp;
     wp.name = "asperity_oracle_work_precision";
-    wp.title = "Oracle work-precision: error of x(5 s) against wall time over rtol";
+    wp.title = "The thesis's stepped algorithm: error of x(2 s) against wall time over dt (the "
+               "event-driven oracle's x does not move with rtol: its table)";
     wp.xlabel = "wall time [s]";
-    wp.ylabel = "|x - x_ref| [m]";
+    wp.ylabel = "|x - x_event_driven| [m]";
     wp.log_x = wp.log_y = true;
-    wp.curves.push_back(
-        {tol.name, "wall_s", "x_error_at_5s [m]", "event-driven (CVODE)", "linespoints", "", ""});
     wp.curves.push_back(
         {st.name, "wall_s", "x_error_at_2s [m]", "thesis stepped (at 2 s)", "linespoints", "", ""});
     s.figures = {wp};
     s.discussion = "Oracle full travel at 1.0 m/s, rtol 1e-10: " + fmt(best * 1e3) +
-                   " ms (best of three). The stepped algorithm drops every bounce shorter "
-                   "than dt and needs ~1e5 steps for the accuracy the event-driven oracle has "
-                   "at rtol 1e-6.";
+                   " ms (best of three). The event-driven oracle's x(5 s) is the same at every "
+                   "rtol of the sweep (largest difference from rtol 1e-13 " +
+                   fmt(*std::max_element(rt_x.begin(), rt_x.end())) +
+                   " m): its flights and slides are closed-form, and rtol enters only through "
+                   "the touch tolerance (the ledger's imbalance and the chattering's end). The "
+                   "stepped algorithm drops every bounce shorter than dt.";
     s.tables = {std::move(tol), std::move(chat), std::move(st), std::move(speed)};
     return s;
 }

@@ -1,10 +1,12 @@
 // The event-driven reference for a hard disc on an asperity surface (thesis §5.2.3, with the
 // corrected kinematics of oracles/asperity/model.hpp): a hybrid system of continuous pieces and
-// events. A flight is a parabola, taken in closed form: its gaps to the substrate and to the
-// circles of reach are polynomials in time, and an event is the earliest crossing
-// (oracles/asperity/polynomial_crossing.hpp, exact to round-off). Sliding on a disc and on the
-// substrate are integrated by SUNDIALS CVODE (Adams, rtol given; one session per state size,
-// restarted at each piece) with the events as CVODE root functions.
+// events, its pieces in closed form. A flight is a parabola: its gaps to the substrate and to
+// the circles of reach are polynomials in time and an event is the earliest crossing
+// (oracles/asperity/polynomial_crossing.hpp). A slide on a base disc keeps g'^2 = a - k sin g
+// (energy), so every event there is an angle given by an acos or asin, and its time a
+// quadrature of 1/|g'| (SlidePath in the .cpp). Only a slide along the substrate (uniform) is
+// integrated, by SUNDIALS CVODE. `relative_tolerance` sets the touch tolerance 100 rtol R
+// within which a support counts as touched (and CVODE's rtol on the substrate).
 //
 // Modes and their equations (per unit mass, R_j = r + r_j):
 //   flight            x'' = 0, y'' = -g;

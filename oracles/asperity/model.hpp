@@ -50,7 +50,7 @@ struct AsperityInput {
     /// rest when its normal speeds against two touching supports both fall below it.
     /// >= 1e-6 m/s (lower bounces are below the event solver's root resolution).
     double chatter_speed = 1e-5;
-    double relative_tolerance = 1e-10; ///< CVODE rtol (event-driven solver only)
+    double relative_tolerance = 1e-10; ///< touch tolerance / (100 R), event-driven only
     double sample_interval = 0.0;      ///< [s]: trajectory samples at k * interval; 0: none
     double end_time = 0.0; ///< [s] > 0: stop there (rest_valley stays -1); 0: run to rest
 };
@@ -98,8 +98,8 @@ struct AsperityResult {
     double chatter_loss = 0.0;         ///< normal speeds below chatter_speed set to zero [J]
     long lift_offs = 0, transfers = 0, reversals = 0, chatter_ends = 0;
     long segments = 0;     ///< continuous pieces (flights and slides) integrated
-    long solver_steps = 0; ///< CVODE internal steps of the integrated pieces (event-driven;
-                           ///< flights are closed-form and take none) or fixed steps (stepped)
+    long solver_steps = 0; ///< CVODE steps on the substrate (event-driven: flights and
+                           ///< slides on discs are closed-form) or fixed steps (stepped)
 };
 
 /// The disc left the surface: it passed the top of the last (or first) base disc, so no
