@@ -211,8 +211,7 @@ template <int D, class Model> class Solver {
         const double dt = options_.dt;
         const bool damped = body_damped();
         double kinetic = 0.0, rotational = 0.0, potential = 0.0, body_work = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (p.fixed[i]) continue;
+        for (const std::size_t i : mobile_) {
             if constexpr (with_clumps)
                 if (p.clump[i] >= 0) continue;
             const Vec<D> v_old = p.velocity[i];
@@ -241,8 +240,7 @@ template <int D, class Model> class Solver {
         ledger_.body_damping += body_work;
         if constexpr (with_clumps) kick_clumps(kinetic, rotational, potential);
         if (options_.track_energy) update_ledger(kinetic, rotational, potential);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (p.fixed[i]) continue;
+        for (const std::size_t i : mobile_) {
             if constexpr (with_clumps)
                 if (p.clump[i] >= 0) continue;
             p.position[i] += dt * p.velocity[i];
@@ -483,9 +481,11 @@ template <int D, class Model> class Solver {
         const double limit = 0.99 * 0.5 * broad_.options().skin;
         if (!rebuild) {
             const double limit2 = limit * limit;
-            for (std::size_t i = 0; i < p.size() && !rebuild; ++i)
-                if (!p.fixed[i] && !((p.position[i] - reference_[i]).squaredNorm() <= limit2))
+            for (std::size_t k = 0; k < mobile_.size() && !rebuild; ++k) {
+                const std::size_t i = mobile_[k];
+                if (!((p.position[i] - reference_[i]).squaredNorm() <= limit2))
                     rebuild = true; // also true for a non-finite position
+            }
             for (std::size_t w = 0; w < wall_travel_.size() && !rebuild; ++w)
                 if (!(wall_travel_[w] <= limit)) rebuild = true;
         }
@@ -499,6 +499,9 @@ template <int D, class Model> class Solver {
             }
         }
         reference_ = p.position; // same size after the first build: no allocation
+        mobile_.clear();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!p.fixed[i]) mobile_.push_back(i);
         build_wall_pairs();
         std::fill(wall_travel_.begin(), wall_travel_.end(), 0.0);
         ++builds_;
@@ -898,6 +901,10 @@ template <int D, class Model> class Solver {
     std::vector<std::pair<int, int>> wall_pairs_;
     std::vector<double> wall_travel_; ///< how far each wall moved since the last build [m]
     std::vector<Vec<D>> reference_;   ///< positions at the last pair-list build [m]
+    /// The particles that move (not fixed), in index order, listed at each pair-list build: the
+    /// integration and the skin test visit only these (a scene of fixed base discs and one
+    /// moving disc steps one particle, not all). `fixed` is read at the builds.
+    std::vector<std::size_t> mobile_;
     long builds_ = 0;
     EnergyLedger ledger_;
     std::vector<Vec<D>> body_damping_;         ///< body damping force of the step [N]
