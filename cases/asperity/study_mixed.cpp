@@ -335,7 +335,9 @@ Study asperity_mixed(const StudyOptions& options) {
         "farther). The stiffer reruns move it towards the hard disc. Wall time on both "
         "cores: " +
         fmt(oracle_seconds) + " s for the oracle pass, " + fmt(dem_seconds) +
-        " s for the DEM pass.";
+        " s for the DEM pass, over " + std::to_string(runs.size()) +
+        " surfaces (targets for 250: 5 s and 60 s; the machine is shared, so a figure from "
+        "another run may differ).";
     s.tables = {std::move(summary), std::move(t), std::move(p), std::move(st), std::move(points)};
     s.figures = {f18, f19};
     return s;
