@@ -313,7 +313,9 @@ Study asperity_gap(const StudyOptions& options) {
         "thesis stiffness crosses fewer valleys than the hard disc where the hard disc crosses "
         "many (its dashpot works through the sustained contacts of every valley); the "
         "work-precision table shows the DEM reaching the hard disc's valley as G grows, its cost "
-        "growing as the number of steps, G^(2/5).";
+        "growing as the number of steps, G^(2/5). The hard disc's rows differ from its rtol "
+        "1e-12 reference by the touch tolerance alone (100 rtol R): its flights and slides are "
+        "closed-form, so the first second is the same at every rtol of the table.";
     s.tables = {std::move(t), std::move(c), std::move(pts), std::move(wp)};
     s.figures = {figs[0], figs[1], figs[2]};
     return s;
