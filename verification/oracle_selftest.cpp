@@ -23,6 +23,8 @@
 #include "oracles/contact/restitution_closed_form.hpp"
 #include "oracles/integrators/central_difference_stability.hpp"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_sf_gamma.h>
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -894,3 +897,68 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_CASE(
+    ode_constant_dashpot_against_kawaguchi_and_an_independent_integration,
+    *boost::unit_test::description(
+        "OdeDashpot::constant (c given, the same at every overlap): on the linear spring it is "
+        "the viscous dashpot of zeta = c/(2 sqrt(m k)), e = Kawaguchi; on the Hertz spring e "
+        "and the contact duration equal a direct integration of m delta'' = -k_H delta^{3/2} "
+        "- c delta' by GSL rk8pd (1e-13) to its end delta = 0.")) {
+    ContactOdeInput linear = linear_contact(0.0, OdeTension::full);
+    linear.dashpot = OdeDashpot::constant;
+    for (double zeta : {0.1, 0.3, 0.6}) {
+        linear.damping = 2.0 * zeta * std::sqrt(sphere_mass * linear_stiffness);
+        // the linear ODE at rtol 1e-12 against the closed form: hertz_ode_rel (1e-8), the
+        // bound of the ODE's global error the viscous tests use
+        BOOST_TEST(demefg::verification::within(solve_contact_ode(linear).restitution_coefficient,
+                                                kawaguchi_restitution(zeta), hertz_ode_rel,
+                                                ode_abs_floor));
+    }
+    struct HertzDashpot {
+        double k, c, m;
+    };
+    for (double c_ratio : {0.05, 0.2}) { // c / sqrt(m k_H delta_0^{1/2}): a light, a heavier one
+        ContactOdeInput hertz = hertz_contact(0.0, OdeDashpotStiffness::tangent, OdeTension::full);
+        hertz.dashpot = OdeDashpot::constant;
+        const double delta0 =
+            std::pow(15.0 * sphere_mass * drop_speed * drop_speed / (16.0 * 0.75 * hertz_stiffness),
+                     0.4); // Hertz peak overlap, E* sqrt(R*) = 3/4 k_H
+        hertz.damping = c_ratio * std::sqrt(sphere_mass * hertz_stiffness * std::sqrt(delta0));
+        const ContactOdeResult r = solve_contact_ode(hertz);
+        HertzDashpot law{hertz_stiffness, hertz.damping, sphere_mass};
+        gsl_odeiv2_system sys{[](double, const double y[], double f[], void* p) -> int {
+                                  const auto& q = *static_cast<HertzDashpot*>(p);
+                                  const double d = std::max(y[0], 0.0);
+                                  f[0] = y[1];
+                                  f[1] = -(q.k * d * std::sqrt(d) + q.c * y[1]) / q.m;
+                                  return GSL_SUCCESS;
+                              },
+                              nullptr, 2, &law};
+        const double h = r.contact_duration / 2e4; // fixed steps of rk8pd (order 8)
+        std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> driver(
+            gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, h, 1e-13, 1e-13),
+            &gsl_odeiv2_driver_free);
+        double t = 0.0, y[2] = {0.0, drop_speed};
+        // march to the first step past delta = 0 after the peak, then interpolate linearly in
+        // the last step: with h = t_c/2e4 the end's time and speed are exact to ~(h/t_c)^2
+        double t_prev = 0.0, y_prev[2] = {0.0, drop_speed};
+        bool past_peak = false;
+        for (int n = 0; n < 200000; ++n) {
+            t_prev = t;
+            y_prev[0] = y[0];
+            y_prev[1] = y[1];
+            BOOST_REQUIRE(gsl_odeiv2_driver_apply(driver.get(), &t, t + h, y) == GSL_SUCCESS);
+            if (y[1] < 0.0) past_peak = true;
+            if (past_peak && y[0] <= 0.0) break;
+        }
+        const double w = y_prev[0] / (y_prev[0] - y[0]);
+        const double t_end = t_prev + w * (t - t_prev);
+        const double e_direct = -(y_prev[1] + w * (y[1] - y_prev[1])) / drop_speed;
+        // the linear interpolation of the last step: its error ~ (1/2) delta'' h^2 in speed,
+        // below 1e-8 V here; 1e-7 relative leaves a margin for rk8pd's own error
+        BOOST_TEST(demefg::verification::within(r.restitution_coefficient, e_direct, 1e-7));
+        BOOST_TEST(demefg::verification::within(r.contact_duration, t_end, 1e-7));
+        BOOST_TEST(r.restitution_coefficient < 1.0);
+    }
+}

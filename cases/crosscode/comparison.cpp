@@ -100,7 +100,7 @@ Outcome outcome(const Comparison& c) {
         }
         const MeasuredRebound m = measured_rebound(c.geometry, c.bead, r);
         if (!(m.separation > 0.0)) { // the law's outcome, not a failure of the peer
-            o.verdict = Outcome::no_rebound;
+            o.verdict = c.oracle.never_leaves ? Outcome::no_rebound_agreed : Outcome::no_rebound;
             o.failure = "still in contact at the end of the run";
             return o;
         }
@@ -109,6 +109,11 @@ Outcome outcome(const Comparison& c) {
     for (int k = 0; k + 1 < dt_count; ++k)
         o.dt_error = std::max(o.dt_error, std::abs(o.e[k] - o.e[k + 1]));
     const double finest = o.e[dt_count - 1];
+    if (c.oracle.never_leaves) {
+        o.verdict = "disagrees";
+        o.failure = "rebounds where the oracle's body never leaves";
+        return o;
+    }
     if (!c.oracle.available) {
         o.verdict = "no oracle";
         return o;

@@ -42,6 +42,9 @@ struct OracleAnswer {
     bool available = false;
     double restitution = 0.0; ///< e
     std::string law;          ///< the oracle and its input, e.g. "Kawaguchi, zeta = 0.3"
+    /// The oracle's body never leaves (the contact ODE finds no end by 1e3 contact times):
+    /// a peer that shows no rebound agrees with it; `available` is then false.
+    bool never_leaves = false;
 };
 
 inline constexpr int dt_count = 4; ///< dt, dt/2, dt/4, dt/8
@@ -81,13 +84,18 @@ double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& compari
                        const std::function<LammpsDeck(const Comparison&, double)>& deck);
 
 struct Outcome {
-    std::string verdict; ///< agrees / disagrees / no oracle / no rebound by 4 t_c0 / peer error
-    std::string failure; ///< the peer's failure, or why there is no rebound
+    /// agrees / disagrees / no oracle / no rebound by 4 t_c0 / no rebound, as the oracle /
+    /// peer error
+    std::string verdict;
+    std::string failure;              ///< the peer's failure, or why there is no rebound
     std::array<double, dt_count> e{}; ///< at dt, dt/2, dt/4, dt/8
     double dt_error = 0.0, error = 0.0;
     std::string explained_by; ///< the reading that reproduces a disagreement, if any
-    bool measured() const { return verdict != "peer error" && verdict != no_rebound; }
+    bool measured() const {
+        return verdict != "peer error" && verdict != no_rebound && verdict != no_rebound_agreed;
+    }
     static constexpr const char* no_rebound = "no rebound by 4 t_c0";
+    static constexpr const char* no_rebound_agreed = "no rebound, as the oracle";
 };
 Outcome outcome(const Comparison& c);
 

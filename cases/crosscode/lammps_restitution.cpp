@@ -169,7 +169,31 @@ OracleAnswer restitution_oracle(const Configuration& c) {
         return a;
     }
     if (dashpot.exponent == 0.0) {
-        a.law = "none: a constant dashpot on a Hertz spring";
+        // c delta_dot at every overlap on k_H delta^3/2: the contact ODE's constant dashpot
+        // (integrated in t). Its tension c |v| outlasts the spring as delta -> 0, so the body
+        // may never leave: the ODE then finds no end by 1e3 contact times (BodyAtRest).
+        oracle::ContactOdeInput in;
+        in.spring = oracle::OdeSpring::hertz;
+        in.stiffness = s.stiffness;
+        in.dashpot = oracle::OdeDashpot::constant;
+        in.damping = dashpot.coefficient; // c [N s/m]
+        in.tension = clipped ? oracle::OdeTension::no_tension : oracle::OdeTension::full;
+        in.mass = s.effective_mass;
+        in.impact_speed = c.bead.impact_speed;
+        in.relative_tolerance = 1e-10;
+        a.law = "contact ODE, constant dashpot c = " + fmt(in.damping, "%.4g") + " N s/m";
+        try {
+            a.restitution = oracle::solve_contact_ode(in).restitution_coefficient;
+            a.available = true;
+        } catch (const oracle::BodyAtRest&) {
+            a.never_leaves = true;
+            a.law += ": the body never leaves";
+        } catch (const std::runtime_error& e) {
+            // The creeping end (delta -> 0 as the spring fades under the dashpot) can hold a
+            // root function at zero, which CVODE refuses: no answer, said so.
+            a.law = "none: the contact ODE with a constant dashpot stops at the creeping end (" +
+                    std::string(e.what()) + ")";
+        }
         return a;
     }
     if (dashpot.exponent == 0.25) {
@@ -258,6 +282,7 @@ Comparison lammps_comparison(const Configuration& c) {
         cmp.oracle = restitution_oracle(c);
         for (const Reading& r : alternative_readings(c))
             cmp.readings.emplace_back(r.formula, restitution_oracle(r.configuration));
+        // (a reading the oracle cannot answer has available = false and explains nothing)
     } catch (const std::exception& e) {
         cmp.oracle_failure = e.what();
     }

@@ -60,7 +60,9 @@ std::string no_rebound_findings(const std::vector<Comparison>& comparisons,
                                 const std::vector<Outcome>& outcomes) {
     std::map<std::string, int> no_rebound; // option -> configurations
     for (std::size_t i = 0; i < comparisons.size(); ++i)
-        if (outcomes[i].verdict == Outcome::no_rebound) ++no_rebound[comparisons[i].option];
+        if (outcomes[i].verdict == Outcome::no_rebound ||
+            outcomes[i].verdict == Outcome::no_rebound_agreed)
+            ++no_rebound[comparisons[i].option];
     if (no_rebound.empty()) return {};
     std::string d = "\n\nNo rebound by 4 t_c0 (still in contact at the end of the run; not peer "
                     "errors):";
@@ -73,7 +75,18 @@ std::string no_rebound_findings(const std::vector<Comparison>& comparisons,
     if (all_constant_dashpot_on_hertz)
         d += " each is a constant dashpot on a Hertz spring without limit_damping, whose "
              "tensile force c |v| outlasts the spring k_H delta^3/2 as delta -> 0 and can hold "
-             "the bodies together; our library has no oracle for that law.";
+             "the bodies together.";
+    int agreed = 0, total = 0;
+    for (const auto& o : outcomes) {
+        agreed += o.verdict == Outcome::no_rebound_agreed;
+        total += o.verdict == Outcome::no_rebound_agreed || o.verdict == Outcome::no_rebound;
+    }
+    d += " The contact ODE with the same law (a constant dashpot on Hertz) finds no end of "
+         "contact by 1e3 contact times on " +
+         std::to_string(agreed) + " of these " + std::to_string(total) + " (verdict '" +
+         Outcome::no_rebound_agreed +
+         "'); on the others it rebounds after the "
+         "run's 4 t_c0 or the law has no oracle.";
     return d;
 }
 
@@ -117,12 +130,14 @@ Study crosscode_restitution(const StudyOptions& options) {
                  "spheres; linear and Hertz; damping ratio 0-0.9, tsuji e 0.1-0.9) agree with "
                  "our oracle for that law within LAMMPS's own time-step error? Where not, "
                  "which formula does LAMMPS apply?";
-    s.oracle = "Linear: Kawaguchi et al. (1992) e = exp(-zeta pi/sqrt(1-zeta^2)), with "
-               "limit_damping Schwager & Poeschel (2007); Hertz + Tsuji dashpot alpha "
-               "sqrt(m k_H) delta^1/4: Antypov & Elliott (2011), with limit_damping its "
-               "no-tension map; Hertz + delta^1/2 dashpot: the contact ODE (CVODE, rtol "
-               "1e-10). The documented law of each option and the mapping of its coefficients "
-               "are in cases/crosscode/lammps_restitution.hpp.";
+    s.oracle =
+        "Linear: Kawaguchi et al. (1992) e = exp(-zeta pi/sqrt(1-zeta^2)), with "
+        "limit_damping Schwager & Poeschel (2007); Hertz + Tsuji dashpot alpha "
+        "sqrt(m k_H) delta^1/4: Antypov & Elliott (2011), with limit_damping its "
+        "no-tension map; Hertz + delta^1/2 dashpot and Hertz + constant dashpot: the "
+        "contact ODE (CVODE, rtol 1e-10; with a constant dashpot it may find that the "
+        "body never leaves). The documented law of each option and the mapping of its coefficients "
+        "are in cases/crosscode/lammps_restitution.hpp.";
     s.acceptance = "Checks (ours only): every LAMMPS run is parsed into finite numbers or "
                    "recorded as a failure; every oracle input is valid (e in [0, 1]). "
                    "Verdicts (findings, not checks): agrees when |e(dt/8) - e_oracle| <= 2 "
@@ -130,8 +145,7 @@ Study crosscode_restitution(const StudyOptions& options) {
                    "t_c0/2000.";
     const auto lammps = find_lammps();
     if (!lammps) {
-        const std::string line =
-            not_installed_line("LAMMPS", "lmp and lmp_serial", "lammps");
+        const std::string line = not_installed_line("LAMMPS", "lmp and lmp_serial", "lammps");
         std::cerr << "crosscode.restitution: " << line << "\n";
         s.discussion = line;
         s.check("LAMMPS's absence is stated and nothing is run", true, line);

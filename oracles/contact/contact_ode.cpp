@@ -56,6 +56,15 @@ ContactLaw make_contact_law(const ContactOdeInput& input) {
         law.linear_rate_coefficient = input.stiffness * (1.0 - beta_omega) * (1.0 + beta_omega);
         break;
     }
+    case OdeDashpot::constant: {
+        require_non_negative("damping", input.damping);
+        law.dashpot_coefficient = input.damping; // c [N s/m] at every overlap
+        law.dashpot_exponent = 0.0;
+        // k - c^2/m = k (1 - c/sqrt(m k))(1 + c/sqrt(m k)) (used by the linear law)
+        const double ratio = input.damping / std::sqrt(input.mass * input.stiffness);
+        law.linear_rate_coefficient = input.stiffness * (1.0 - ratio) * (1.0 + ratio);
+        break;
+    }
     default:
         throw std::invalid_argument("dashpot = " + std::to_string(static_cast<int>(input.dashpot)) +
                                     " is not an OdeDashpot");
@@ -225,7 +234,8 @@ ContactOdeResult solve_contact_ode(const ContactOdeInput& input) {
     validate(input);
     const ContactLaw law = make_contact_law(input);
     const ContactScales scales = undamped_scales(input);
-    if (input.spring == OdeSpring::hertz && input.end_variable == OdeEndVariable::smooth) {
+    if (input.spring == OdeSpring::hertz && input.end_variable == OdeEndVariable::smooth &&
+        input.dashpot != OdeDashpot::constant) {
         return detail::integrate_in_smooth_variable(law, scales, input);
     }
     return integrate_in_time(law, scales, input);

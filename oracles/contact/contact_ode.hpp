@@ -26,7 +26,11 @@
 namespace demefg::oracle {
 
 enum class OdeSpring { linear, hertz };
-enum class OdeDashpot { none, viscous, stiffness_proportional };
+/// viscous: c = 2 zeta sqrt(m k_d) (delta^{1/4} on Hertz); stiffness_proportional: c = beta k_d;
+/// constant: c [N s/m] given, the same at every overlap (LAMMPS's `velocity` damping on a Hertz
+/// spring), integrated in t (the smooth variable's series assume a delta^{1/4} or delta^{1/2}
+/// dashpot).
+enum class OdeDashpot { none, viscous, stiffness_proportional, constant };
 enum class OdeDashpotStiffness { tangent, secant };
 enum class OdeTension { full, no_tension };
 /// What the Hertz contact is integrated in: t throughout, or s = (delta/delta_0)^{1/4} near the
@@ -37,7 +41,7 @@ struct ContactOdeInput {
     OdeSpring spring = OdeSpring::linear;
     double stiffness = 0.0; ///< k [N/m] (linear) or k_H [N/m^1.5] (Hertz), > 0
     OdeDashpot dashpot = OdeDashpot::viscous;
-    double damping = 0.0; ///< zeta (viscous, >= 0) or beta [s] (stiffness-proportional)
+    double damping = 0.0; ///< zeta (viscous, >= 0), beta [s] (stiffness-proportional), c [N s/m]
     OdeDashpotStiffness dashpot_stiffness = OdeDashpotStiffness::tangent;
     OdeTension tension = OdeTension::full;
     double mass = 0.0;         ///< m [kg] (effective mass m_c), > 0

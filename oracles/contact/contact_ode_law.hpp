@@ -85,7 +85,7 @@ struct ContactLaw {
     /// (delta^{-3/4}, delta^{-1/2}) singularity at delta = 0 and is positive there, so the
     /// start and end of contact are not mistaken for a peak.
     /// q = 0: dF/dt = (S' - c0^2/m) delta_dot + c0 (g - S/m) with S' - c0^2/m precomputed
-    /// in factored form (linear viscous: k (1 - 2 zeta)(1 + 2 zeta)), so at zeta = 1/2,
+    /// in factored form for the linear law (viscous: k (1 - 2 zeta)(1 + 2 zeta)), so at zeta = 1/2,
     /// where the peak force is at touch, dF/dt(0) is exactly 0 rather than round-off that
     /// CVODE would report as a root at t = 0.
     double force_rate_sign(double overlap, double rate) const {
@@ -102,8 +102,9 @@ struct ContactLaw {
     }
     /// S'(delta) - c0^2/m for q = 0 [N/m].
     double rate_coefficient(double overlap) const {
-        if (spring == OdeSpring::hertz) {
-            return hertz_exponent * stiffness * std::sqrt(overlap); // c0 = 0 here
+        if (spring == OdeSpring::hertz) { // c0 > 0 only for OdeDashpot::constant
+            return hertz_exponent * stiffness * std::sqrt(overlap) -
+                   dashpot_coefficient * dashpot_coefficient / mass;
         }
         return linear_rate_coefficient;
     }
