@@ -187,7 +187,7 @@ OracleAnswer restitution_oracle(const Configuration& c) {
             a.available = true;
         } catch (const oracle::BodyAtRest&) {
             a.never_leaves = true;
-            a.law += ": the body never leaves";
+            a.law += ": no end of contact by 1e3 contact times (the body stays)";
         } catch (const std::runtime_error& e) {
             // The creeping end (delta -> 0 as the spring fades under the dashpot) can hold a
             // root function at zero, which CVODE refuses: no answer, said so.
