@@ -1,6 +1,7 @@
 // The nine-disc oracles (case nine-disc): the exact chain of the square lattice at every
 // cycle, and the static equilibrium of the layout's contact spring network after the walls'
 // travel (oracles/nine_disc).
+#include "cases/framework/progress.hpp"
 #include "cases/framework/study.hpp"
 #include "cases/nine_disc/case.hpp"
 
@@ -64,10 +65,20 @@ nd::SpringNetwork layout_network(const NineDiscSetup& s) {
 NineDiscMeasurement run_nine_disc_oracle(const NineDiscSetup& s) {
     const auto t0 = std::chrono::steady_clock::now();
     NineDiscMeasurement out;
-    if (!s.perturbed)
+    // The exact chain history cannot be ticked from here; its phase is announced, and a
+    // watchdog repeats the line while it runs (about 20 us a cycle; 5e4 cycles is seconds).
+    PhaseProgress progress(
+        "nine-disc oracle",
+        {{"exact chain history (" + std::to_string(s.block.final_cycle) + " cycles)",
+          double(s.block.final_cycle)},
+         {"spring network equilibrium", 1.0}});
+    if (!s.perturbed) {
+        progress.begin(0);
         out.force_c = nd::contact_c_forces(
             s.block,
             nd::nine_disc_history(s.block, s.test, reading_of(s.damping), nd::TimeScheme::exact));
+    }
+    progress.begin(1);
     const nd::SpringNetwork net = layout_network(s);
     const double travel = nd::nine_disc_wall_travel(s.block, s.test);
     const nd::NetworkEquilibrium eq =
