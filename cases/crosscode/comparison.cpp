@@ -89,6 +89,13 @@ double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& compari
     return seconds;
 }
 
+void set_run_length(Comparison& c, double undamped_contact_duration) {
+    constexpr double steps_per_contact = 2000.0;
+    constexpr double run_contact_times = 4.0;
+    c.dt = undamped_contact_duration / steps_per_contact;
+    c.run_time = run_contact_times * undamped_contact_duration;
+}
+
 Outcome outcome(const Comparison& c) {
     Outcome o;
     for (int k = 0; k < dt_count; ++k) {

@@ -83,6 +83,10 @@ MeasuredRebound measured_rebound(Geometry g, const Bead& b, const PeerResult& re
 double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& comparisons,
                        const std::function<LammpsDeck(const Comparison&, double)>& deck);
 
+/// The coarsest dt, t_c0 / 2000, and the run length 4 t_c0 (a contact at zeta = 0.9 lasts
+/// 2.3 t_c0) of a comparison, from the undamped contact duration t_c0 [s].
+void set_run_length(Comparison& c, double undamped_contact_duration);
+
 struct Outcome {
     /// agrees / disagrees / no oracle / no rebound by 4 t_c0 / no rebound, as the oracle /
     /// peer error

@@ -271,8 +271,6 @@ LammpsDeck restitution_deck(const Configuration& c, double dt, double run_time) 
 }
 
 Comparison lammps_comparison(const Configuration& c) {
-    constexpr double steps_per_contact = 2000.0; // the coarsest dt = t_c0 / 2000
-    constexpr double run_contact_times = 4.0;    // zeta = 0.9 lasts 2.3 t_c0
     Comparison cmp;
     cmp.option = c.option.name();
     cmp.geometry = c.geometry;
@@ -286,9 +284,7 @@ Comparison lammps_comparison(const Configuration& c) {
     } catch (const std::exception& e) {
         cmp.oracle_failure = e.what();
     }
-    const double t_c0 = contact_scales(c).contact_duration;
-    cmp.dt = t_c0 / steps_per_contact;
-    cmp.run_time = run_contact_times * t_c0;
+    set_run_length(cmp, contact_scales(c).contact_duration);
     return cmp;
 }
 

@@ -119,8 +119,6 @@ LammpsDeck liggghts_deck(const LiggghtsConfiguration& c, double dt, double run_t
 }
 
 Comparison liggghts_comparison(const LiggghtsConfiguration& c) {
-    constexpr double steps_per_contact = 2000.0; // the coarsest dt = t_c0 / 2000
-    constexpr double run_contact_times = 4.0;
     Comparison cmp;
     cmp.option = c.option.name();
     cmp.geometry = c.geometry;
@@ -131,9 +129,7 @@ Comparison liggghts_comparison(const LiggghtsConfiguration& c) {
     } catch (const std::exception& e) {
         cmp.oracle_failure = e.what();
     }
-    const double t_c0 = liggghts_scales(c).contact_duration;
-    cmp.dt = t_c0 / steps_per_contact;
-    cmp.run_time = run_contact_times * t_c0;
+    set_run_length(cmp, liggghts_scales(c).contact_duration);
     return cmp;
 }
 

@@ -357,14 +357,12 @@ class EventDrivenSolver {
         seg.big_radius = 0.0;
         seg.x_lo = seg.x_hi = 0.0;
         seg.roots.clear();
-        std::vector<double> y0, atol;
+        std::vector<double> y0, atol; // the substrate's CVODE piece only
         const double rtol = in_.relative_tolerance;
         double max_step = 0.0, stop = 0.0;
         const double cross = min_base_radius_ / (std::hypot(v_.x, v_.y) + speed_scale_);
         if (mode_ == AsperityMode::sliding) {
             seg.big_radius = big_radius(base_);
-            y0 = {gamma_, gamma_dot_};
-            atol = {rtol, rtol * speed_scale_ / seg.big_radius};
             const double xj = in_.surface.centre_x[std::size_t(base_)];
             add_contact_roots(seg, xj - seg.big_radius, xj + seg.big_radius, base_);
             const double lift =
@@ -382,8 +380,6 @@ class EventDrivenSolver {
                 y0 = {p_.x, v_.x};
                 atol = {rtol * scale, rtol * speed_scale_};
             } else {
-                y0 = {p_.x, p_.y, v_.x, v_.y};
-                atol = {rtol * scale, rtol * scale, rtol * speed_scale_, rtol * speed_scale_};
                 const double height = std::max(p_.y - in_.radius, 0.0);
                 const double fall =
                     (v_.y + std::sqrt(v_.y * v_.y + 2.0 * in_.gravity * height)) / in_.gravity;
