@@ -5,3 +5,8 @@ demefg_add_test(dem_two_body SOURCES dem_two_body.cpp LABELS verification
 # The no-tension clip reached by a run: a kicked resting sphere leaves in free flight.
 demefg_add_test(dem_no_tension_clip SOURCES dem_no_tension_clip.cpp LABELS verification
                 LIBS demefg_core)
+# The EFG-DE coupling's pieces: boundary kinematics, contact velocity rules, point loads.
+demefg_add_test(coupling_unit SOURCES coupling_unit.cpp LABELS unit LIBS demefg_core)
+# The coupled scheme's stability limit against its estimate (stress).
+demefg_add_test(coupling_stability SOURCES coupling_stability.cpp LABELS stress
+                LIBS demefg_cases)

@@ -180,6 +180,13 @@ template <int D, class Model> class Solver {
     const EnergyLedger& energy() const { return ledger_; }
     const Scene<D>& scene() const { return scene_; }
 
+    /// Tell the solver that wall w moved by up to `distance` [m] outside its advance() (a
+    /// deformable wall set to a new shape between steps): the pair lists are rebuilt when
+    /// the travel since the last build exceeds half the skin, as for any motion.
+    void add_wall_travel(int wall, double distance) {
+        wall_travel_.at(std::size_t(wall)) += distance;
+    }
+
     /// The smallest dt_crit over the current contacts (infinity without contacts) [s].
     double largest_stable_step() const {
         double dt = std::numeric_limits<double>::infinity();
@@ -592,8 +599,9 @@ template <int D, class Model> class Solver {
         kin.point = g.point;
         kin.dt = options_.dt;
         kin.branch_length = p.radius[si] - 0.5 * g.overlap;
-        Vec<D> v_partner =
-            kind == PartnerKind::particle ? p.velocity[sj] : scene_.walls[sj]->velocity_at(g.point);
+        Vec<D> v_partner = kind == PartnerKind::particle
+                               ? p.velocity[sj]
+                               : scene_.walls[sj]->contact_velocity(g.point, feature);
         Vec<D> v_particle = p.velocity[si];
         if constexpr (Model::needs_spin) {
             // Branch vectors from each centre to the contact point (on the line of centres).
@@ -764,8 +772,8 @@ template <int D, class Model> class Solver {
             const Vec<D> vi = mid_velocity(si);
             const Vec<D> vj = c.kind == PartnerKind::particle
                                   ? mid_velocity(std::size_t(c.partner))
-                                  : scene_.walls[std::size_t(c.partner)]->velocity_at(
-                                        c.point(p.position[si], p.radius[si]));
+                                  : scene_.walls[std::size_t(c.partner)]->contact_velocity(
+                                        c.point(p.position[si], p.radius[si]), c.feature);
             const double dashpot_power = c.force.dashpot * (-(vi - vj).dot(c.normal));
             double wall_power = 0.0;
             if (c.kind == PartnerKind::wall) wall_power = c.force.total * c.normal.dot(vj);

@@ -70,4 +70,8 @@ double NewmarkIntegrator::strain_energy() const {
     return 0.5 * u_.dot((*stiffness_) * u_);
 }
 
+Eigen::VectorXd NewmarkIntegrator::displacement_response(const Eigen::VectorXd& force) const {
+    return p_.beta * p_.time_step * p_.time_step * effective_->solve(force);
+}
+
 } // namespace demefg::efg

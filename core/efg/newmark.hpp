@@ -38,6 +38,11 @@ class NewmarkIntegrator {
     /// Advances one step to t + dt with the force vector F_{n+1} [N].
     void step(const Eigen::VectorXd& force_next);
 
+    /// dU_{n+1}/dF_{n+1} applied to f: beta dt^2 S^-1 f [m] (S the effective matrix), the
+    /// step's compliance to a change of the force at its end (the coupling's stability gain).
+    Eigen::VectorXd displacement_response(const Eigen::VectorXd& force) const;
+    const NewmarkParameters& parameters() const { return p_; }
+
     const Eigen::VectorXd& displacement() const { return u_; }
     const Eigen::VectorXd& velocity() const { return v_; }
     const Eigen::VectorXd& acceleration() const { return a_; }

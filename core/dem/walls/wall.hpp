@@ -3,6 +3,9 @@
 // material points; it moves the wall by its prescribed translation and rotation. A new wall
 // kind (and later the deformed EFG boundary) implements this class and touches no solver
 // code. Walls have infinite mass and are never integrated. SI units.
+// A deformable wall (the EFG boundary of core/coupling) moves its vertices itself: it
+// overrides deform() (called by advance() after the rigid motion) and contact_velocity()
+// (the velocity of the wall's material point under a contact, which its feature locates).
 #pragma once
 
 #include "dem/spin.hpp"
@@ -82,7 +85,20 @@ template <int D> class Wall {
                            const Vec<D>& translation) = 0;
     virtual std::string kind() const = 0;
 
-    /// Velocity [m/s] of the wall's material point at x.
+    /// Velocity [m/s] of the wall's material point under a contact at x on `feature`: the
+    /// rigid motion's velocity_at(x) unless the wall deforms.
+    virtual Vec<D> contact_velocity(const Vec<D>& x, int feature) const {
+        (void)feature;
+        return velocity_at(x);
+    }
+    /// A deformable wall's own motion over dt, after the rigid one; returns a bound on how
+    /// far any wall point moved [m]. Rigid walls: nothing, 0.
+    virtual double deform(double dt) {
+        (void)dt;
+        return 0.0;
+    }
+
+    /// Velocity [m/s] of the rigid motion's material point at x.
     Vec<D> velocity_at(const Vec<D>& x) const {
         if (!rotating()) return velocity;
         return velocity + spin_cross<D>(angular_velocity, Vec<D>(x - rotation_centre));
@@ -103,7 +119,7 @@ template <int D> class Wall {
             transform(Rotation<D>::Identity(), rotation_centre, translation);
         }
         rotation_centre += translation;
-        return moved;
+        return moved + deform(dt);
     }
 
     Vec<D> velocity = Vec<D>::Zero();          ///< prescribed translation velocity [m/s]

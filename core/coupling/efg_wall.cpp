@@ -1,0 +1,89 @@
+#include "coupling/efg_wall.hpp"
+
+#include "geometry/narrow_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace demefg::coupling {
+
+EfgBoundaryWall::EfgBoundaryWall(const EfgBoundary& boundary, ContactVelocityRule rule)
+    : boundary_(&boundary), rule_(rule) {
+    if (rule == ContactVelocityRule::thesis_linear && !boundary.points_are_nodes())
+        throw std::invalid_argument("contact_velocity = thesis_linear: eq. 6.40 interpolates "
+                                    "nodal parameters, so every boundary point must be a node");
+    const int dofs = 2 * boundary.approximation().nodes().size();
+    set_state(Eigen::VectorXd::Zero(dofs), Eigen::VectorXd::Zero(dofs));
+}
+
+double EfgBoundaryWall::set_state(const Eigen::VectorXd& parameters,
+                                  const Eigen::VectorXd& velocities) {
+    boundary_->deformed_positions(parameters, scratch_);
+    double jump = 0.0;
+    if (vertices_.size() == scratch_.size())
+        for (std::size_t k = 0; k < scratch_.size(); ++k)
+            jump = std::max(jump, (scratch_[k] - vertices_[k]).norm());
+    std::swap(vertices_, scratch_);
+    boundary_->point_velocities(velocities, vertex_velocity_);
+    parameter_velocity_ = velocities;
+    return jump;
+}
+
+void EfgBoundaryWall::touch(const Vec2& centre, double radius,
+                            std::vector<dem::WallContact<2>>& out) const {
+    geometry::disc_polyline(
+        centre, radius, vertices_,
+        [&](const geometry::ContactGeometry<2>& g, geometry::PolylineFeature f) {
+            const bool vertex = f.kind == geometry::PolylineFeature::Kind::vertex;
+            out.push_back({g, 2 * f.index + (vertex ? 1 : 0)});
+        });
+}
+
+double EfgBoundaryWall::distance(const Vec2& centre) const {
+    double d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < vertices_.size(); ++k) {
+        const Vec2& a = vertices_[k];
+        const double s = geometry::closest_segment_parameter<2>(centre, a, vertices_[k + 1]);
+        d2 = std::min(d2, ((centre - a) - s * (vertices_[k + 1] - a)).squaredNorm());
+    }
+    return std::sqrt(d2);
+}
+
+double EfgBoundaryWall::extent_from(const Vec2& point) const {
+    return dem::farthest_vertex_distance<2>(vertices_, point);
+}
+
+void EfgBoundaryWall::transform(const dem::Rotation<2>& rotation, const Vec2& centre,
+                                const Vec2& translation) {
+    dem::transform_vertices<2>(vertices_, rotation, centre, translation);
+}
+
+BoundaryLocation EfgBoundaryWall::locate(const Vec2& x, int feature) const {
+    const int last_segment = int(vertices_.size()) - 2;
+    if (feature % 2 == 1) { // vertex j
+        const int j = feature / 2;
+        return j <= last_segment ? BoundaryLocation{j, 0.0} : BoundaryLocation{last_segment, 1.0};
+    }
+    const int k = feature / 2;
+    const double s = geometry::closest_segment_parameter<2>(x, vertices_[std::size_t(k)],
+                                                            vertices_[std::size_t(k) + 1]);
+    return {k, std::clamp(s, 0.0, 1.0)};
+}
+
+Vec2 EfgBoundaryWall::contact_velocity(const Vec2& x, int feature) const {
+    const BoundaryLocation at = locate(x, feature);
+    return boundary_->contact_velocity(rule_, at.segment, at.fraction, parameter_velocity_);
+}
+
+double EfgBoundaryWall::deform(double dt) {
+    double moved = 0.0;
+    for (std::size_t k = 0; k < vertices_.size(); ++k) {
+        vertices_[k] += dt * vertex_velocity_[k];
+        moved = std::max(moved, dt * vertex_velocity_[k].norm());
+    }
+    return moved;
+}
+
+} // namespace demefg::coupling

@@ -1,0 +1,49 @@
+// The disc forces on the EFG boundary as point loads (thesis eq. 6.42-6.45, DESIGN §5): a
+// DEM contact on the EFG wall pushes the disc with F (normal plus tangential part), so the
+// body takes the reaction -F at the contact's material point X_H (efg_wall.hpp's locate),
+// spread to the nodes as Phi(X_H)^T (-F). By partition of unity (sum_I phi_I = 1) the nodal
+// forces add up to -F: the pair's forces sum to zero to round-off (a test). The rolling
+// torque of a model with rolling resistance is not transmitted (the coupled cases have none;
+// a model with one is refused by the coupling).
+#pragma once
+
+#include "coupling/efg_wall.hpp"
+#include "dem/contact_list.hpp"
+#include "dem/particles.hpp"
+#include "efg/point_load.hpp"
+
+#include <Eigen/Dense>
+
+namespace demefg::coupling {
+
+/// The force [N] a contact puts on its particle: F_n n + F_t.
+template <class Model> Vec2 force_on_particle(const dem::Contact<2, Model>& c) {
+    Vec2 f = c.force.total * c.normal;
+    if constexpr (Model::frictional) f += c.tangential.force;
+    return f;
+}
+
+/// Adds weight * Phi(X_H)^T (-F) into `force_vector` (size 2N) for every contact of `contacts`
+/// on the wall with scene index `wall_index`; returns the sum of the reactions -F [N]
+/// (unweighted).
+template <class Model>
+Vec2 add_interface_loads(const EfgBoundaryWall& wall, int wall_index,
+                         const dem::ContactList<2, Model>& contacts,
+                         const dem::Particles<2>& particles, double weight,
+                         Eigen::VectorXd& force_vector) {
+    Vec2 resultant = Vec2::Zero();
+    for (const auto& c : contacts) {
+        if (c.kind != dem::PartnerKind::wall || c.partner != wall_index) continue;
+        const auto i = std::size_t(c.particle);
+        const Vec2 reaction = -force_on_particle(c);
+        const BoundaryLocation at =
+            wall.locate(c.point(particles.position[i], particles.radius[i]), c.feature);
+        efg::add_point_load(wall.boundary().approximation(),
+                            wall.boundary().material_point(at.segment, at.fraction),
+                            Vec2(weight * reaction), force_vector);
+        resultant += reaction;
+    }
+    return resultant;
+}
+
+} // namespace demefg::coupling
