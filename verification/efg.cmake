@@ -13,3 +13,5 @@ demefg_add_test(efg_bad_input SOURCES efg_bad_input.cpp LABELS stress LIBS demef
 # The raw-coordinate conditioning figure against a direct SVD (verification).
 demefg_add_test(efg_conditioning_svd SOURCES efg_conditioning_svd.cpp LABELS verification
                 LIBS demefg_core)
+# The Timoshenko tip-mass cantilever oracle's self-tests.
+demefg_add_test(beam_tip_mass_oracles SOURCES beam_tip_mass_oracles.cpp LABELS unit LIBS demefg_oracles)

@@ -23,21 +23,25 @@
 //   is 0, so friction = 0 here (frictionless) and friction > 0 engages the shear spring. The
 //   disc's mass: a PFC2D disc has unit thickness (disc_thickness = 1, mass 7.85 kg, the
 //   thesis's times) or the beam's 0.025 m (0.196 kg); the study shows which fits.
-// Oracle: the Euler-Bernoulli cantilever with the disc as a tip mass under its suddenly
-//   applied weight, by modal superposition (oracles/beam/cantilever_tip_mass): the tip
-//   deflection w(L, t) and the contact force m (g - w''(L, t)). It leaves out the beam's
-//   shear deformation (L/D = 5: about +3 % static deflection, Timoshenko), the contact
-//   spring's compliance (k_beam / k_n ~ 1 %) and the load's offset to the top face.
+// Oracle: the cantilever with the disc as a tip mass under its suddenly applied weight, by
+//   modal superposition, as a Timoshenko beam (oracles/beam/timoshenko_tip_mass; the answer)
+//   and as an Euler-Bernoulli one (cantilever_tip_mass; euler_bernoulli_* outputs, which miss
+//   the shear deflection, L/D = 5: +3 % static): the tip deflection w(L, t) and the contact
+//   force m (g - w''(L, t)). Both leave out the contact spring's compliance (k_beam / k_n
+//   ~ 1 %) and the load's offset to the top face.
 // Outputs (downward deflections positive, relative to the start): peak_contact_force [N],
 //   time_of_peak [s], time_force_equals_weight [s] (first time, linear between steps),
-//   tip_deflection_max [m] at (L, 0); coupled only: centroid_past_end_time (the centroid's
-//   projection leaves the beam end, thesis §6.4.1.2's reading), fall_off_time (the disc's
-//   drop and the end's deflection differ by more than 4 m g / k_n, twice the suddenly loaded
-//   spring's peak overlap: the thesis's "the two displacement values disagree"),
-//   separation_time (the contact ends), interface_stable_step (the contact's stable step
-//   estimate, coupling/interface_stability.hpp; a substep above it is refused), energy_drift,
+//   tip_deflection_max [m] at (L, 0) and time_of_max_deflection [s]; coupled only:
+//   centroid_past_end_time (the centroid's projection leaves the beam end, thesis §6.4.1.2's
+//   reading), fall_off_time (the disc's drop and the end's deflection differ by more than 4 m g /
+//   k_n, twice the suddenly loaded spring's peak overlap: the thesis's "the two displacement values
+//   disagree"), separation_time (the contact ends), interface_stable_step (the contact's stable
+//   step estimate, coupling/interface_stability.hpp; a substep above it is refused), energy_drift,
 //   interface_energy_error [J], algorithmic_loss [J].
-// Series: cantilever_disc_history (time, tip and end deflection, disc drop, contact force).
+// Series: cantilever_disc_history (time, tip and end deflection, disc drop, contact force);
+//   at the first step with the force at the disc's weight (Fig. 6-9's T/4): sigma_xx through
+//   the depth at x = 0.3 L and 0.5 L and the deflection line, beside Euler-Bernoulli's static
+//   values under the load of that step (eq. 6.63-6.64).
 // Labels: verification (coupling_unit), stress (cli_bad_input).
 // Sample runs:
 //   demefg run cantilever-disc --out out/cd
@@ -200,6 +204,7 @@ CaseInfo cantilever_disc_case_info() {
         r.engine = "coupled";
         put_common(r, m.peak_contact_force, m.time_of_peak, m.time_force_equals_weight,
                    m.tip_deflection_max);
+        r.output("time_of_max_deflection", m.time_of_max_deflection);
         r.output("centroid_past_end_time", m.centroid_past_end_time);
         r.output("fall_off_time", m.fall_off_time);
         r.output("separation_time", m.separation_time);
@@ -210,6 +215,10 @@ CaseInfo cantilever_disc_case_info() {
         r.output("efg_steps", double(m.efg_steps));
         r.output("dem_steps", double(m.dem_steps));
         r.series.push_back(m.history);
+        if (!m.stress.rows.empty()) {
+            r.series.push_back(m.stress);
+            r.series.push_back(m.deflection_line);
+        }
         r.wall_seconds = m.wall_seconds;
         if (!m.fall_off_time)
             r.notes.push_back("the disc stayed on the beam end to end_time (no fall-off)");
@@ -219,14 +228,21 @@ CaseInfo cantilever_disc_case_info() {
         const CantileverDiscSetup s = cantilever_disc_setup(p);
         const auto start = std::chrono::steady_clock::now();
         const CantileverDiscOracle o = cantilever_disc_oracle(s);
+        const CantileverDiscOracle eb = cantilever_disc_oracle(s, 12, BeamTheory::euler_bernoulli);
         CaseResult r;
         r.engine = "oracle";
         put_common(r, o.peak_contact_force, o.time_of_peak, o.time_force_equals_weight,
                    o.tip_deflection_max);
+        r.output("time_of_max_deflection", o.time_of_max_deflection);
         r.output("first_period", o.first_period);
+        r.output("euler_bernoulli_tip_deflection_max", eb.tip_deflection_max);
+        r.output("euler_bernoulli_time_of_max_deflection", eb.time_of_max_deflection);
+        r.output("euler_bernoulli_first_period", eb.first_period);
         r.series.push_back(o.history);
-        r.notes.push_back("Euler-Bernoulli tip-mass cantilever under the suddenly applied "
-                          "weight, 12 modes: no shear deformation, a rigid contact");
+        r.notes.push_back("Timoshenko tip-mass cantilever under the suddenly applied weight, " +
+                          std::to_string(o.modes) +
+                          " modes (all below the cut-off): a rigid contact at the neutral axis; "
+                          "euler_bernoulli_*: the same without shear deformation, 12 modes");
         r.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return r;

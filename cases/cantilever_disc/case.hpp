@@ -46,6 +46,7 @@ struct CantileverDiscMeasurement {
     std::optional<double> time_force_equals_weight, centroid_past_end_time, separation_time,
         fall_off_time;
     double tip_deflection_max = 0;     ///< at (L, 0), the neutral axis
+    double time_of_max_deflection = 0; ///< [s]
     double interface_stable_step = 0;  ///< the contact's stable step estimate [s]
     double energy_drift = 0;           ///< coupled energy change over the run / disc weight x r [-]
     double interface_energy_error = 0; ///< wall work on the disc + disc work on the beam [J]
@@ -53,20 +54,31 @@ struct CantileverDiscMeasurement {
     long efg_steps = 0, dem_steps = 0;
     double wall_seconds = 0;
     Table history; ///< time, tip and corner deflection, disc drop, contact force
+    /// At the first step whose contact force reaches the disc's weight (the disc's
+    /// acceleration crosses zero, thesis Fig. 6-9's t = T/4): its time, the load on the beam
+    /// (-F_y of the reaction) [N], sigma_xx through the depth at x = 0.3 and 0.5 m and the
+    /// deflection line u_y(x, 0), both relative to the start, beside Euler-Bernoulli's static
+    /// values under that load (eq. 6.63-6.64).
+    double snapshot_time = 0, snapshot_load = 0;
+    Table stress, deflection_line;
 };
 
 CantileverDiscMeasurement run_cantilever_disc(const CantileverDiscSetup& s);
 
-/// The Euler-Bernoulli tip-mass cantilever under the suddenly applied weight (the disc as a
-/// point mass rigidly attached to the tip; oracles/beam/cantilever_tip_mass.hpp): deflection
-/// and contact force m (g - w'') by modal superposition.
+/// The tip-mass cantilever under the suddenly applied weight (the disc as a point mass rigidly
+/// attached to the tip): deflection and contact force m (g - w'') by modal superposition, as a
+/// Timoshenko beam (oracles/beam/timoshenko_tip_mass.hpp) or an Euler-Bernoulli one
+/// (oracles/beam/cantilever_tip_mass.hpp).
 struct CantileverDiscOracle {
     double peak_contact_force = 0, time_of_peak = 0, time_force_equals_weight = 0;
-    double tip_deflection_max = 0;
+    double tip_deflection_max = 0, time_of_max_deflection = 0;
     double first_period = 0; ///< 2 pi / omega_1 [s]
+    int modes = 0;           ///< modes summed (Timoshenko: those below the cut-off)
     Table history;
 };
 
-CantileverDiscOracle cantilever_disc_oracle(const CantileverDiscSetup& s, int modes = 12);
+enum class BeamTheory { timoshenko, euler_bernoulli };
+CantileverDiscOracle cantilever_disc_oracle(const CantileverDiscSetup& s, int modes = 12,
+                                            BeamTheory theory = BeamTheory::timoshenko);
 
 } // namespace demefg::cases

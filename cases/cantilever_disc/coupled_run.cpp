@@ -36,6 +36,34 @@ std::vector<int> boundary_chain(const CantileverEfgParameters& b) {
     return chain;
 }
 
+/// The stress profiles and deflection line at one step (CantileverDiscMeasurement::snapshot_*),
+/// relative to the start u0, against Euler-Bernoulli's static beam under the load P [N] at the
+/// tip: sigma_xx = P (L - x) y / I (eq. 6.63), w = P x^2 (3 L - x) / (6 E I) (eq. 6.64).
+void snapshot(CantileverDiscMeasurement& out, const efg_study::BeamModel& m,
+              const Eigen::VectorXd& u, const Eigen::VectorXd& u0, double t, double load) {
+    const auto& b = m.parameters;
+    const double I = b.thickness * b.depth * b.depth * b.depth / 12.0;
+    const Eigen::VectorXd du = u - u0;
+    out.snapshot_time = t;
+    out.snapshot_load = load;
+    out.stress.name = "cantilever_disc_stress";
+    out.stress.columns = {"x", "y", "sigma_xx", "euler_bernoulli_sigma_xx"};
+    for (double x : {0.3 * b.length, 0.5 * b.length})
+        for (int k = 0; k <= 20; ++k) {
+            const double y = -0.5 * b.depth + b.depth * k / 20.0;
+            const double sigma = efg::stress_at(m.mls, du, m.elasticity, Vec2(x, y))(0);
+            out.stress.add_row({x, y, sigma, load * (b.length - x) * y / I});
+        }
+    out.deflection_line.name = "cantilever_disc_deflection_line";
+    out.deflection_line.columns = {"x", "deflection", "euler_bernoulli_deflection"};
+    const double L = b.length;
+    for (int k = 0; k <= 20; ++k) {
+        const double x = L * k / 20.0;
+        out.deflection_line.add_row({x, -efg::displacement_at(m.mls, du, Vec2(x, 0.0)).y(),
+                                     load * x * x * (3.0 * L - x) / (6.0 * b.youngs_modulus * I)});
+    }
+}
+
 template <class Model>
 CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) {
     const auto start = std::chrono::steady_clock::now();
@@ -140,15 +168,20 @@ CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) 
         const double past = centre.x() - wall.vertices()[corner].x();
         out.history.add_row({t, tip, end, drop, force, past});
         if (n == 1) energy_first = energy();
-        out.tip_deflection_max = std::max(out.tip_deflection_max, tip);
+        if (tip > out.tip_deflection_max) {
+            out.tip_deflection_max = tip;
+            out.time_of_max_deflection = t;
+        }
         if (force > out.peak_contact_force) {
             out.peak_contact_force = force;
             out.time_of_peak = t;
         }
-        if (!out.time_force_equals_weight && force >= weight) // linear between the samples
+        if (!out.time_force_equals_weight && force >= weight) { // linear between the samples
+            snapshot(out, m, u, u0, t, -coupled.interface_resultant().y());
             out.time_force_equals_weight = previous_time + (weight - previous_force) /
                                                                (force - previous_force) *
                                                                (t - previous_time);
+        }
         if (!out.centroid_past_end_time && past > 0.0) out.centroid_past_end_time = t;
         if (force > 0.0) touched = true;
         if (touched && !out.separation_time && solver.contacts().empty()) out.separation_time = t;

@@ -243,36 +243,4 @@ double tip_mass_step_response(const BeamSection& beam, double tip_mass, double l
     return w;
 }
 
-double tip_mass_step_acceleration(const BeamSection& beam, double tip_mass, double load,
-                                  double time, int modes) {
-    validate_load_case(beam, tip_mass, load, modes);
-    require_non_negative("time", time);
-    double a = 0.0;
-    for (const TipModalTerm& term : tip_modal_terms(beam, tip_mass, modes))
-        a += load * term.flexibility * term.omega * term.omega * std::cos(term.omega * time);
-    return a;
-}
-
-TipMassStepHistory tip_mass_step_history(const BeamSection& beam, double tip_mass, double load,
-                                         const std::vector<double>& times, int modes) {
-    validate_load_case(beam, tip_mass, load, modes);
-    for (double t : times)
-        require_non_negative("time", t);
-    const std::vector<TipModalTerm> terms = tip_modal_terms(beam, tip_mass, modes);
-    TipMassStepHistory h;
-    h.deflection.reserve(times.size());
-    h.acceleration.reserve(times.size());
-    for (double t : times) {
-        double w = 0.0, a = 0.0;
-        for (const TipModalTerm& term : terms) {
-            const double half = std::sin(0.5 * term.omega * t);
-            w += load * term.flexibility * 2.0 * half * half;
-            a += load * term.flexibility * term.omega * term.omega * std::cos(term.omega * t);
-        }
-        h.deflection.push_back(w);
-        h.acceleration.push_back(a);
-    }
-    return h;
-}
-
 } // namespace demefg::oracle

@@ -57,19 +57,4 @@ double tip_mass_static_tip_deflection(const BeamSection& beam, double tip_mass, 
 double tip_mass_step_response(const BeamSection& beam, double tip_mass, double load, double time,
                               int modes);
 
-/// The tip's acceleration d^2 w(L, t)/dt^2 [m/s^2] of the same response:
-///   sum_k P phi_k(L)^2 / m_k cos omega_k t;
-/// at t = 0 the series tends to P / M (the force meets only the point mass), slowly in the
-/// modes. Throws as tip_mass_step_response.
-double tip_mass_step_acceleration(const BeamSection& beam, double tip_mass, double load,
-                                  double time, int modes);
-
-/// Deflection w(L, t) [m] and acceleration w''(L, t) [m/s^2] of the same response at each of
-/// `times` [s] (>= 0), the modes found once. Throws as tip_mass_step_response.
-struct TipMassStepHistory {
-    std::vector<double> deflection, acceleration;
-};
-TipMassStepHistory tip_mass_step_history(const BeamSection& beam, double tip_mass, double load,
-                                         const std::vector<double>& times, int modes);
-
 } // namespace demefg::oracle
