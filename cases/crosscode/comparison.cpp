@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <unistd.h>
+#include <stdexcept>
 
 namespace demefg::cases::crosscode {
 
@@ -70,23 +70,36 @@ MeasuredRebound measured_rebound(Geometry g, const Bead& b, const PeerResult& re
     return {(v.at("v2") - v.at("v1")) / V, v.at("z2") - v.at("z1") - 2.0 * R};
 }
 
-double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& comparisons,
-                       const std::function<LammpsDeck(const Comparison&, double)>& deck) {
-    std::vector<LammpsDeck> decks;
+double run_comparison_batch(
+    std::vector<Comparison>& comparisons,
+    const std::function<std::vector<PeerResult>(const std::vector<ComparisonRun>&)>& run_batch) {
+    std::vector<ComparisonRun> runs;
     for (const Comparison& c : comparisons)
         for (int k = 0; k < dt_count; ++k)
-            decks.push_back(deck(c, c.dt / (1 << k)));
-    const std::filesystem::path scratch =
-        std::filesystem::temp_directory_path() /
-        ("demefg-crosscode-" + peer.name + "-" + std::to_string(::getpid()));
+            runs.push_back({&c, c.dt / (1 << k)});
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<PeerResult> results = run_lammps_decks(peer, decks, scratch);
+    const std::vector<PeerResult> results = run_batch(runs);
     const double seconds = seconds_since(t0);
-    std::filesystem::remove_all(scratch);
+    if (results.size() != runs.size())
+        throw std::logic_error("run_comparison_batch: " + std::to_string(results.size()) +
+                               " results for " + std::to_string(runs.size()) + " runs");
     for (std::size_t i = 0; i < comparisons.size(); ++i)
         for (int k = 0; k < dt_count; ++k)
             comparisons[i].runs[k] = results[dt_count * i + k];
     return seconds;
+}
+
+double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& comparisons,
+                       const std::function<LammpsDeck(const Comparison&, double)>& deck) {
+    return run_comparison_batch(comparisons, [&](const std::vector<ComparisonRun>& runs) {
+        std::vector<LammpsDeck> decks;
+        for (const ComparisonRun& r : runs)
+            decks.push_back(deck(*r.comparison, r.dt));
+        const std::filesystem::path scratch = scratch_folder(peer.name);
+        const std::vector<PeerResult> results = run_lammps_decks(peer, decks, scratch);
+        std::filesystem::remove_all(scratch);
+        return results;
+    });
 }
 
 void set_run_length(Comparison& c, double undamped_contact_duration) {

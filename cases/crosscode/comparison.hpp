@@ -78,8 +78,20 @@ struct MeasuredRebound {
 };
 MeasuredRebound measured_rebound(Geometry g, const Bead& b, const PeerResult& result);
 
-/// Runs the comparisons' decks (dt_count per comparison, from `deck(comparison, dt)`) in the peer
-/// and files the results into them; returns the wall time [s].
+/// One run of a comparison: the comparison and the step it runs at [s].
+struct ComparisonRun {
+    const Comparison* comparison;
+    double dt;
+};
+/// Runs every comparison at dt, dt/2, ..., dt/2^(dt_count-1) through `run_batch` (all runs in one
+/// call, in that order, one result per run) and files the results into them; returns the wall
+/// time of the batch [s]. Whatever the peer's input language.
+double run_comparison_batch(
+    std::vector<Comparison>& comparisons,
+    const std::function<std::vector<PeerResult>(const std::vector<ComparisonRun>&)>& run_batch);
+
+/// Runs the comparisons' decks (dt_count per comparison, from `deck(comparison, dt)`) in a
+/// LAMMPS-family peer and files the results into them; returns the wall time [s].
 double run_comparisons(const PeerProgram& peer, std::vector<Comparison>& comparisons,
                        const std::function<LammpsDeck(const Comparison&, double)>& deck);
 

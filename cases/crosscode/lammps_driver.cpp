@@ -2,18 +2,10 @@
 #include "cases/crosscode/lammps_driver.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <initializer_list>
-#include <memory>
-#include <sstream>
+#include <functional>
 #include <stdexcept>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace demefg::cases::crosscode {
 
@@ -21,33 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* result_marker = "demefg-result";
 constexpr const char* lammps_banner =
     "Large-scale Atomic/Molecular Massively Parallel Simulator - ";
 constexpr const char* liggghts_banner = "LIGGGHTS (Version ";
-
-/// Single-quoted for /bin/sh.
-std::string shell_quoted(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) {
-        if (c == '\'')
-            quoted += "'\\''";
-        else
-            quoted += c;
-    }
-    return quoted + "'";
-}
-
-/// Standard output and error of a shell command (at most what it prints).
-std::string command_output(const std::string& command) {
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((command + " 2>&1").c_str(), "r"), pclose);
-    if (!pipe) return {};
-    std::string output;
-    std::array<char, 4096> buffer{};
-    while (std::fgets(buffer.data(), buffer.size(), pipe.get()))
-        output += buffer.data();
-    return output;
-}
 
 /// The version after a banner in `PROGRAM -h`, up to `end` or the end of its line; empty if
 /// the banner is not there.
@@ -59,18 +27,6 @@ std::string version_from_help(const std::string& help, const std::string& banner
     return help.substr(begin, stop - begin);
 }
 
-bool is_executable(const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 /// LAMMPS's ERROR line (the first one) in a log or screen text, or empty.
 std::string error_line(const std::string& text) {
     const auto at = text.find("ERROR");
@@ -78,72 +34,27 @@ std::string error_line(const std::string& text) {
     return text.substr(at, text.find('\n', at) - at);
 }
 
-/// Parses "demefg-result name value name value ..." (one line) into values, or says why not.
-PeerResult parse_result(const std::string& text) {
-    PeerResult r;
-    std::istringstream in(text);
-    std::string marker;
-    in >> marker;
-    if (marker != result_marker) {
-        r.failure = "result file without its marker line: \"" + text.substr(0, 80) + "\"";
-        return r;
-    }
-    std::string name, number;
-    while (in >> name >> number) {
-        char* end = nullptr;
-        errno = 0;
-        const double x = std::strtod(number.c_str(), &end);
-        if (end == number.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x)) {
-            r.values.clear();
-            r.failure = "LAMMPS printed " + name + " = " + number + ", not a finite number";
-            return r;
-        }
-        r.values[name] = x;
-    }
-    if (r.values.empty()) r.failure = "result line without values";
-    return r;
-}
-
 void replace_all(std::string& text, const std::string& from, const std::string& to) {
     for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
         text.replace(at, from.size(), to);
 }
 
-std::string exit_description(int status) {
-    if (status == -1) return "could not be started";
-    if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
-    return "exited with status " + std::to_string(WEXITSTATUS(status));
-}
-
-/// The first program of `names` on PATH whose `-h` shows `banner`.
-std::optional<PeerProgram> find_peer(const std::string& peer,
-                                     std::initializer_list<const char*> names,
-                                     const std::string& banner, char end) {
-    const char* path = std::getenv("PATH");
-    if (!path) return std::nullopt;
-    for (const char* name : names) {
-        std::istringstream dirs(path);
-        std::string dir;
-        while (std::getline(dirs, dir, ':')) {
-            if (dir.empty()) continue;
-            const fs::path candidate = fs::path(dir) / name;
-            if (!is_executable(candidate)) continue;
-            const std::string version = version_from_help(
-                command_output(shell_quoted(candidate.string()) + " -log none -h"), banner, end);
-            if (!version.empty()) return PeerProgram{peer, candidate, version};
-        }
-    }
-    return std::nullopt;
+/// The version `PROGRAM -log none -h` shows after `banner`, or empty.
+std::function<std::string(const fs::path&)> help_version(const std::string& banner, char end) {
+    return [banner, end](const fs::path& executable) {
+        return version_from_help(
+            command_output(shell_quoted(executable.string()) + " -log none -h"), banner, end);
+    };
 }
 
 } // namespace
 
 std::optional<PeerProgram> find_lammps() {
-    return find_peer("LAMMPS", {"lmp", "lmp_serial"}, lammps_banner, '\n');
+    return find_peer("LAMMPS", {"lmp", "lmp_serial"}, help_version(lammps_banner, '\n'));
 }
 
 std::optional<PeerProgram> find_liggghts() {
-    return find_peer("LIGGGHTS", {"liggghts"}, liggghts_banner, ',');
+    return find_peer("LIGGGHTS", {"liggghts"}, help_version(liggghts_banner, ','));
 }
 
 std::string print_result_command(const std::map<std::string, std::string>& expressions) {
@@ -187,7 +98,7 @@ std::vector<PeerResult> run_lammps_decks(const PeerProgram& lammps,
         const int status = std::system(command.c_str());
         std::size_t j = next;
         for (; j < decks.size() && fs::exists(result_path(j)); ++j)
-            results[j] = parse_result(read_text(result_path(j)));
+            results[j] = parse_peer_result(read_text(result_path(j)), lammps.name);
         if (j == decks.size()) break;
         // Deck j stopped the process: say why, and go on with the next deck.
         std::string why = error_line(read_text(dir / "log.lammps"));

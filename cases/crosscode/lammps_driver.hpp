@@ -10,6 +10,8 @@
 // run_lammps_decks(lammps, decks, "/tmp/demefg-crosscode") -> one PeerResult per deck.
 #pragma once
 
+#include "cases/crosscode/peer_program.hpp"
+
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -17,13 +19,6 @@
 #include <vector>
 
 namespace demefg::cases::crosscode {
-
-/// A LAMMPS-family program found on PATH and its version.
-struct PeerProgram {
-    std::string name;                 ///< "LAMMPS" or "LIGGGHTS"
-    std::filesystem::path executable; ///< e.g. /usr/bin/lmp
-    std::string version;              ///< e.g. "29 Sep 2021 - Update 2", from `lmp -h`
-};
 
 /// The first of `lmp`, `lmp_serial` on PATH that answers `-log none -h` with LAMMPS's banner;
 /// nullopt when neither is installed.
@@ -43,13 +38,6 @@ struct LammpsDeck {
 /// deck's result file; the driver replaces the placeholder with the deck's own path.
 std::string print_result_command(const std::map<std::string, std::string>& expressions);
 inline constexpr const char* result_file_placeholder = "@RESULT_FILE@";
-
-/// What one deck gave: the printed numbers, or why there are none.
-struct PeerResult {
-    std::map<std::string, double> values; ///< empty on failure
-    std::string failure;                  ///< empty on success: the ERROR line, crash, ...
-    bool ok() const { return failure.empty(); }
-};
 
 /// Runs the decks in order in as few `PROGRAM -in DECK -log LOG -screen none` processes as their
 /// failures allow: a deck that stops the process (ERROR, crash) is recorded with LAMMPS's
