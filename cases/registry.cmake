@@ -156,5 +156,5 @@ demefg_study(crosscode.liggghts_restitution
   "LIGGGHTS gran model hooke and hertz, limitForce off and on, on the restitution oracles, sphere on a wall and two spheres"
   LABELS crosscode TIMEOUT 600)
 demefg_study(crosscode.yade_restitution
-  "Yade ViscElMat (Law2_ScGeom_ViscElPhys_Basic) given kn, cn and given tc, en on the restitution oracles, sphere on a wall and two spheres"
+  "Yade ViscElMat (Law2_ScGeom_ViscElPhys_Basic) given kn, cn, tc, en or young, poisson, en on the restitution oracles, sphere on a wall and two spheres"
   LABELS crosscode TIMEOUT 600)

@@ -2,18 +2,18 @@
 //
 // Experiment: one normal contact without gravity, a sphere on a wall (utils.wall, a fixed body)
 // and two equal spheres, in Yade's linear visco-elastic law (ViscElMat,
-// Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic), given (kn, cn) and given
-// (tc, en), for e = 0.9, 0.6, 0.3, 0.1 under the documented law (yade_restitution.hpp: the
-// documented formulas and their mapping to the oracle). e is the relative normal velocity
-// after the contact over the approach speed, at dt = t_c0/2000, dt/2, dt/4 and dt/8; the dt
-// error estimate and the verdict are comparison.hpp's (Yade's NewtonIntegrator is a leapfrog
-// whose dashpot sees the half-step velocity: first order in e, as LAMMPS's).
-// Oracle: Kawaguchi et al. (1992) for the documented full-tension linear spring-dashpot; on a
-// disagreement the study tries the readings Yade's own issue tracker and code suggest (series
-// springs, the wall given the sphere's mass, the force clipped at zero: Schwager & Poeschel
-// 2007) and prints the K_n and C_n Yade's contact holds. Checks assert only what is ours.
-// Labels: crosscode (skipped when Yade is absent).
-// Sample runs:
+// Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic), given (kn, cn), given
+// (tc, en) and given (young, poisson, en), for e = 0.9, 0.6, 0.3, 0.1 under the documented law
+// (yade_restitution.hpp: the documented formulas and their mapping to the oracle). e is the
+// relative normal velocity after the contact over the approach speed, at dt = t_c0/2000, dt/2, dt/4
+// and dt/8; the dt error estimate and the verdict are comparison.hpp's (Yade's NewtonIntegrator is
+// a leapfrog whose dashpot sees the half-step velocity: first order in e, as LAMMPS's). Oracle:
+// Kawaguchi et al. (1992) for the documented full-tension linear spring-dashpot, and Schwager &
+// Poeschel (2007) for the clipped one (young, poisson, en); on a disagreement the study tries the
+// readings Yade's own issue tracker and code suggest (series springs, the wall given the sphere's
+// mass, the force clipped at zero), then the clipped law with the K_n and C_n Yade's contact holds,
+// and prints those over the documented ones. Checks assert only what is ours. Labels: crosscode
+// (skipped when Yade is absent). Sample runs:
 //   ./build/cases/demefg report --filter '^crosscode.yade' --out out/crosscode
 //   ctest --test-dir build -R yade --output-on-failure
 #include "cases/crosscode/comparison.hpp"
@@ -92,6 +92,20 @@ std::string contact_coefficient_findings(const std::vector<YadeConfiguration>& c
     return d;
 }
 
+/// The last reading of each comparison: the clipped law with the K_n, C_n of Yade's contact
+/// (finest run), where the script returned them.
+void add_contact_readings(const std::vector<YadeConfiguration>& configurations,
+                          std::vector<Comparison>& comparisons) {
+    for (std::size_t i = 0; i < comparisons.size(); ++i) {
+        const auto& values = comparisons[i].runs[dt_count - 1].values;
+        if (!comparisons[i].oracle_failure.empty() || !values.contains("contact_kn") ||
+            !values.contains("contact_cn") || !(values.at("contact_kn") > 0.0))
+            continue;
+        comparisons[i].readings.push_back(
+            contact_reading(configurations[i], values.at("contact_kn"), values.at("contact_cn")));
+    }
+}
+
 /// Whether a user would notice: the largest gap between the e the documented law gives and
 /// the e Yade gives, per input.
 std::string user_findings(const std::vector<Comparison>& comparisons,
@@ -121,14 +135,16 @@ std::string user_findings(const std::vector<Comparison>& comparisons,
 Study crosscode_yade_restitution(const StudyOptions& options) {
     Study s;
     s.title = "Other codes against the oracles: Yade restitution";
-    s.question = "In Yade's linear visco-elastic law (ViscElMat given kn, cn or tc, en), does "
+    s.question = "In Yade's linear visco-elastic law (ViscElMat given kn, cn, or tc, en, or "
+                 "young, poisson, en), does "
                  "the restitution coefficient Yade computes (sphere on a wall, two equal "
                  "spheres) agree with our oracle for the documented law within Yade's own "
                  "time-step error, and if not, which formula reproduces it?";
     s.oracle = "Kawaguchi et al. (1992) for the documented full-tension linear spring-dashpot "
                "(K_n = kn, C_n = cn for one material; Pournin et al. (2001)'s K_n, C_n from tc, "
-               "en); the readings tried on a disagreement use Schwager & Poeschel (2007) for the "
-               "force clipped at zero. The documented formulas and the mapping are in "
+               "en); Schwager & Poeschel (2007) for young, poisson, en (documented as solving "
+               "their eq. 21: the force clipped at zero), and for the readings with the force "
+               "clipped tried on a disagreement. The documented formulas and the mapping are in "
                "cases/crosscode/yade_restitution.hpp.";
     s.acceptance = "Checks (ours only): every Yade run is parsed into finite numbers or "
                    "recorded as a failure; every oracle input is valid (e in [0, 1]). "
@@ -147,13 +163,15 @@ Study crosscode_yade_restitution(const StudyOptions& options) {
         options.quick ? std::vector<double>{0.3} : std::vector<double>{0.9, 0.6, 0.3, 0.1};
     std::vector<YadeConfiguration> configurations;
     std::vector<Comparison> comparisons;
-    for (YadeInput input : {YadeInput::stiffness_damping, YadeInput::time_restitution})
+    for (YadeInput input : {YadeInput::stiffness_damping, YadeInput::time_restitution,
+                            YadeInput::modulus_restitution})
         for (Geometry g : {Geometry::sphere_on_wall, Geometry::sphere_pair})
             for (double e : restitutions) {
                 configurations.push_back({input, g, e, Bead{}});
                 comparisons.push_back(yade_comparison(configurations.back()));
             }
     const double seconds = run_yade_comparisons(*yade, comparisons, configurations);
+    add_contact_readings(configurations, comparisons);
     std::vector<Outcome> outcomes;
     for (const Comparison& c : comparisons)
         outcomes.push_back(outcome(c));

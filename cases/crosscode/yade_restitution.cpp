@@ -3,6 +3,7 @@
 
 #include "cases/framework/study.hpp"
 
+#include "oracles/contact/inverse_restitution.hpp"
 #include "oracles/contact/restitution_closed_form.hpp"
 
 #include <cmath>
@@ -22,35 +23,61 @@ double effective_mass(const YadeConfiguration& c) {
     return c.geometry == Geometry::sphere_on_wall ? m : m / 2.0;
 }
 
-/// The undamped contact duration at the bead's hooke stiffness, pi sqrt(m*/k) [s]; the tc
-/// ViscElMat is given.
-double reference_contact_duration(const YadeConfiguration& c) {
-    return std::numbers::pi * std::sqrt(effective_mass(c) / c.bead.hooke_stiffness);
+/// The documented spring [N/m]: the bead's hooke_stiffness as kn (and the one behind tc), or
+/// for (young, poisson, en) kn_x = E d, K_n = 2 kn_1 kn_2/(kn_1 + kn_2) = E d.
+double reference_stiffness(const YadeConfiguration& c) {
+    return c.input == YadeInput::modulus_restitution ? c.bead.youngs_modulus * 2.0 * c.bead.radius
+                                                     : c.bead.hooke_stiffness;
 }
 
-/// A reading of the documentation: the documented K_n and C_n scaled by `factor` (both), the
-/// force clipped at zero or not.
+/// The undamped contact duration at the reference stiffness, pi sqrt(m*/k) [s]; the tc
+/// ViscElMat is given.
+double reference_contact_duration(const YadeConfiguration& c) {
+    return std::numbers::pi * std::sqrt(effective_mass(c) / reference_stiffness(c));
+}
+
+/// The zeta at which the clipped linear contact gives e (Schwager & Poeschel 2007, inverted by
+/// Brent's method): the damping (young, poisson, en) asks Yade for.
+double no_tension_damping_ratio(double e) {
+    constexpr double zeta_max = 50.0; // e(50) ~ 1e-3: far below the e of the study
+    return oracle::damping_ratio_for_restitution(oracle::linear_no_tension_restitution, e, 0.0,
+                                                 zeta_max);
+}
+
+/// A reading of the documentation: zeta = `zeta_factor` times the documented one, the force
+/// clipped at zero or not.
 struct YadeReading {
     std::string formula;
-    double factor;
+    double zeta_factor;
     bool clipped;
 };
 
 std::vector<YadeReading> alternative_readings(const YadeConfiguration& c) {
+    const double half = std::sqrt(0.5); // zeta of K_n, C_n both halved, or of m* halved
     const YadeReading clipped = {"the documented K_n, C_n with the force clipped at >= 0", 1.0,
                                  true};
-    if (c.input == YadeInput::stiffness_damping)
+    const bool wall = c.geometry == Geometry::sphere_on_wall;
+    switch (c.input) {
+    case YadeInput::stiffness_damping:
         return {{"K_n = kn/2, C_n = cn/2 (A = a_1 a_2/(a_1 + a_2), series springs, issue 85) "
                  "with the force clipped at >= 0",
-                 0.5, true},
-                {"K_n = kn/2, C_n = cn/2 (A = a_1 a_2/(a_1 + a_2)) with tension", 0.5, false},
+                 half, true},
+                {"K_n = kn/2, C_n = cn/2 (A = a_1 a_2/(a_1 + a_2)) with tension", half, false},
                 clipped};
-    if (c.geometry == Geometry::sphere_pair) return {clipped};
-    return {{"m* = m/2 in Pournin's formulas (the fixed wall's mass 0 replaced by the sphere's "
-             "m, reduced mass m m/(m + m)) with the force clipped at >= 0",
-             0.5, true},
-            {"m* = m/2 in Pournin's formulas with tension", 0.5, false},
-            clipped};
+    case YadeInput::time_restitution:
+        if (!wall) return {clipped};
+        return {{"m* = m/2 in Pournin's formulas (the fixed wall's mass 0 replaced by the "
+                 "sphere's m, reduced mass m m/(m + m)) with the force clipped at >= 0",
+                 half, true},
+                {"m* = m/2 in Pournin's formulas with tension", half, false},
+                clipped};
+    case YadeInput::modulus_restitution:
+        if (!wall) return {};
+        return {{"C_n solved for en with m* = m/2 (the fixed wall's mass 0 replaced by the "
+                 "sphere's m), the force clipped at >= 0",
+                 half, true}};
+    }
+    return {};
 }
 
 /// The linear spring-dashpot's e at zeta, with tension (Kawaguchi) or clipped (Schwager &
@@ -79,7 +106,15 @@ double documented_damping_ratio(const YadeConfiguration& c) {
 } // namespace
 
 const char* yade_input_name(YadeInput input) {
-    return input == YadeInput::stiffness_damping ? "ViscElMat kn, cn" : "ViscElMat tc, en";
+    switch (input) {
+    case YadeInput::stiffness_damping:
+        return "ViscElMat kn, cn";
+    case YadeInput::time_restitution:
+        return "ViscElMat tc, en";
+    case YadeInput::modulus_restitution:
+        break;
+    }
+    return "ViscElMat young, poisson, en";
 }
 
 YadeContact documented_contact(const YadeConfiguration& c) {
@@ -88,6 +123,11 @@ YadeContact documented_contact(const YadeConfiguration& c) {
         // A = 2 a_1 a_2/(a_1 + a_2) of one material: K_n = kn, C_n = cn
         const YadeMaterialInput in = yade_material_input(c);
         return {in.first, in.second, m};
+    }
+    if (c.input == YadeInput::modulus_restitution) {
+        // K_n = E d; C_n such that the clipped contact gives en
+        const double k = reference_stiffness(c);
+        return {k, 2.0 * no_tension_damping_ratio(c.restitution) * std::sqrt(m * k), m};
     }
     // Pournin et al. (2001): the full-tension linear contact of duration tc and restitution en
     const double tc = reference_contact_duration(c), log_e = std::log(c.restitution);
@@ -98,13 +138,22 @@ YadeContact documented_contact(const YadeConfiguration& c) {
 YadeMaterialInput yade_material_input(const YadeConfiguration& c) {
     if (c.input == YadeInput::time_restitution)
         return {reference_contact_duration(c), c.restitution};
+    if (c.input == YadeInput::modulus_restitution) return {c.bead.youngs_modulus, c.restitution};
     const double k = c.bead.hooke_stiffness;
     const double zeta = oracle::kawaguchi_damping_ratio(c.restitution);
     return {k, 2.0 * zeta * std::sqrt(effective_mass(c) * k)};
 }
 
 OracleAnswer yade_oracle(const YadeConfiguration& c) {
-    return linear_answer(documented_damping_ratio(c), false);
+    return linear_answer(documented_damping_ratio(c), c.input == YadeInput::modulus_restitution);
+}
+
+std::pair<std::string, OracleAnswer>
+contact_reading(const YadeConfiguration& c, double contact_stiffness, double contact_dashpot) {
+    const double zeta = contact_dashpot / (2.0 * std::sqrt(effective_mass(c) * contact_stiffness));
+    return {"the K_n, C_n Yade's contact holds (zeta = " + fmt(zeta, "%.5g") + ", documented " +
+                fmt(documented_damping_ratio(c), "%.5g") + ") with the force clipped at >= 0",
+            linear_answer(zeta, true)};
 }
 
 YadeScript yade_script(const YadeConfiguration& c, double dt, double run_time) {
@@ -114,11 +163,19 @@ YadeScript yade_script(const YadeConfiguration& c, double dt, double run_time) {
     const double gap = 0.5 * b.impact_speed * dt;
     const YadeMaterialInput in = yade_material_input(c);
     const std::string R = number(b.radius), V = number(b.impact_speed);
-    std::string p = c.input == YadeInput::stiffness_damping
-                        ? "material = O.materials.append(ViscElMat(kn=" + number(in.first) +
-                              ", cn=" + number(in.second) + ", ks=0, cs=0"
-                        : "material = O.materials.append(ViscElMat(tc=" + number(in.first) +
-                              ", en=" + number(in.second) + ", et=1";
+    std::string p = "material = O.materials.append(ViscElMat(";
+    switch (c.input) {
+    case YadeInput::stiffness_damping:
+        p += "kn=" + number(in.first) + ", cn=" + number(in.second) + ", ks=0, cs=0";
+        break;
+    case YadeInput::time_restitution:
+        p += "tc=" + number(in.first) + ", en=" + number(in.second) + ", et=1";
+        break;
+    case YadeInput::modulus_restitution:
+        p += "young=" + number(in.first) + ", poisson=" + number(b.poisson_ratio) +
+             ", en=" + number(in.second) + ", et=1";
+        break;
+    }
     p += ", frictionAngle=0, density=" + number(b.density) + "))\n";
     if (wall) {
         p += "O.bodies.append(utils.wall(0.0, axis=2, material=material))\n";
@@ -166,11 +223,8 @@ Comparison yade_comparison(const YadeConfiguration& c) {
             c.input == YadeInput::stiffness_damping ? documented_damping_ratio(c) : c.restitution;
         cmp.oracle = yade_oracle(c);
         const double zeta = documented_damping_ratio(c);
-        for (const YadeReading& r : alternative_readings(c)) {
-            // both K_n and C_n scaled by f: zeta scales by sqrt(f)
-            OracleAnswer a = linear_answer(std::sqrt(r.factor) * zeta, r.clipped);
-            cmp.readings.emplace_back(r.formula, a);
-        }
+        for (const YadeReading& r : alternative_readings(c))
+            cmp.readings.emplace_back(r.formula, linear_answer(r.zeta_factor * zeta, r.clipped));
     } catch (const std::exception& e) {
         cmp.oracle_failure = e.what();
     }
