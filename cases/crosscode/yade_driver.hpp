@@ -1,11 +1,11 @@
 // Running Yade on Python scripts we write, and reading back what they returned. The driver
 // knows nothing of contact laws: a script is Python text, run with Yade's names in scope
 // (O, utils, ViscElMat, ...) and a dict `result` that it fills with named numbers. The driver
-// runs a batch of scripts in one `yade -n -x -j1` process (Yade starts in about 1.2 s here, a
-// one-contact script runs in tens of milliseconds), each in a fresh scene (O.reset()), and
-// hands back, per script, the numbers or the reason there are none: the exception the script
-// raised (its type and first line), a crash of the process, or a result it did not write. A
-// script that fails never yields a number.
+// runs a batch of scripts in one `yade -n -x -j1` process (Yade starts in about 1.4 s here; a
+// one-contact script of 8e3 to 6.4e4 steps runs in 0.05 to 0.4 s), each in a fresh scene
+// (O.reset()), and hands back, per script, the numbers or the reason there are none: the
+// exception the script raised (its type and first line), a crash of the process, or a result
+// it did not write. A script that fails never yields a number.
 //
 // Documentation read: `yade --help` (2023.02a: -n no GUI, -x exit when the script finishes,
 // -j OpenMP threads) and the yade.utils docstrings installed with Debian's python3-yade.
