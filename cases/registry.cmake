@@ -124,6 +124,11 @@ demefg_study(nine_disc.perturbed
   "nine discs with radii +-5 % and friction: the end state against the contact spring network's equilibrium"
   LABELS verification)
 
+# The coupled EFG-DE method (thesis §6.4.1, Fig. 6-8 to 6-11): cases/cantilever_disc/
+demefg_study(cantilever_disc.thesis
+  "a disc released on the EFG cantilever's free end: disc-mass conventions against the thesis's times, the tip response against the Timoshenko and Euler-Bernoulli tip-mass cantilevers, the EFG step's order, contact-velocity rules, Newmark parameters, friction, node grids (Fig. 6-8 to 6-11)"
+  LABELS verification)
+
 # Chung & Ooi's (2011) benchmark tests for DEM codes: cases/impact_benchmark/
 demefg_study(impact_benchmark.normal
   "tests 1-3: normal impacts (two spheres, sphere on a plane, restitution swept) against Hertz's impact theory and the contact ODE: dt orders"

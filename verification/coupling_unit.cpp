@@ -132,8 +132,9 @@ BOOST_AUTO_TEST_CASE(
         const bool corner = centre.x() > 1.0;
         BOOST_TEST((c.feature % 2 == 1) == corner); // odd features are vertices
         Eigen::VectorXd f = Eigen::VectorXd::Zero(2 * b.nodes.size());
-        const Vec2 resultant =
-            coupling::add_interface_loads(wall, 0, solver.contacts(), scene.particles, 1.0, f);
+        const Vec2 resultant = coupling::add_interface_loads(
+            wall, 0, solver.contacts(), {scene.particles.position, wall.vertices()},
+            scene.particles, 1.0, f);
         const Vec2 reaction = -coupling::force_on_particle(c);
         BOOST_TEST((resultant - reaction).norm() == 0.0);
         Vec2 sum = Vec2::Zero();

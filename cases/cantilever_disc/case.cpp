@@ -69,15 +69,15 @@ Parameters cantilever_disc_parameters() {
     return Parameters(
         "cantilever-disc",
         {
-            number("length", "m", 1.0, positive(), "beam length L"),
-            number("depth", "m", 0.2, positive(), "beam depth D"),
-            number("beam_thickness", "m", 0.025, positive(), "plane-stress thickness t"),
-            number("beam_density", "kg/m^3", 2000.0, positive(), "beam density"),
-            number("youngs_modulus", "Pa", 2.1e8, positive(), "beam Young's modulus E"),
+            number("length", "m", 1.0, closed(0.01, 100.0), "beam length L"),
+            number("depth", "m", 0.2, closed(1e-3, 10.0), "beam depth D (at most L)"),
+            number("beam_thickness", "m", 0.025, closed(1e-4, 10.0), "plane-stress thickness t"),
+            number("beam_density", "kg/m^3", 2000.0, closed(1.0, 1e5), "beam density"),
+            number("youngs_modulus", "Pa", 2.1e8, closed(1e3, 1e13), "beam Young's modulus E"),
             number("poisson_ratio", "-", 0.3, Range{-1.0, 0.5, false, false},
                    "beam Poisson's ratio nu"),
-            number("nodes_x", "-", 20.0, Range{2.0, 200.0, true, true}, "EFG nodes along x"),
-            number("nodes_y", "-", 4.0, Range{2.0, 40.0, true, true}, "EFG nodes along y"),
+            number("nodes_x", "-", 20.0, Range{2.0, 100.0, true, true}, "EFG nodes along x"),
+            number("nodes_y", "-", 4.0, Range{2.0, 20.0, true, true}, "EFG nodes along y"),
             number("gauss_order", "-", 4.0, Range{1.0, 16.0, true, true},
                    "Gauss points per cell and axis"),
             number("d_max", "-", 2.0, Range{1.0, 4.0, false, true},
@@ -86,18 +86,18 @@ Parameters cantilever_disc_parameters() {
                    "u = 0 at x = 0 by penalty (thesis) or Nitsche's method"),
             number("penalty_factor", "1/m", 1e5, positive(), "alpha / E (thesis 1e5)")
                 .when("enforcement", {"penalty"}),
-            number("disc_radius", "m", d.disc_radius, positive(), "disc radius r"),
-            number("disc_density", "kg/m^3", d.disc_density, positive(), "disc density"),
-            number("disc_thickness", "m", d.disc_thickness, positive(),
+            number("disc_radius", "m", d.disc_radius, closed(1e-4, 10.0), "disc radius r"),
+            number("disc_density", "kg/m^3", d.disc_density, closed(1.0, 1e5), "disc density"),
+            number("disc_thickness", "m", d.disc_thickness, closed(1e-4, 10.0),
                    "disc mass = rho pi r^2 thickness (1: PFC2D's unit thickness)"),
-            number("normal_stiffness", "N/m", d.normal_stiffness, positive(), "contact k_n"),
-            number("shear_stiffness", "N/m", d.shear_stiffness, positive(),
+            number("normal_stiffness", "N/m", d.normal_stiffness, closed(1.0, 1e12), "contact k_n"),
+            number("shear_stiffness", "N/m", d.shear_stiffness, closed(1.0, 1e12),
                    "contact k_s (with friction > 0)"),
-            number("friction", "-", d.friction, non_negative(),
+            number("friction", "-", d.friction, closed(0.0, 10.0),
                    "disc-beam Coulomb coefficient (thesis: none given; 0 frictionless)"),
             number("start_inset", "m", d.start_inset, non_negative(),
                    "the centroid's distance inside the beam end at release"),
-            number("gravity", "m/s^2", d.gravity, positive(), "g"),
+            number("gravity", "m/s^2", d.gravity, closed(1e-3, 1e3), "g"),
             choice("beam_gravity", {"on", "off"}, "on",
                    "on: the beam weighs and starts in equilibrium under its weight"),
             choice("newmark", {"average", "thesis"}, "average",
@@ -130,8 +130,8 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
     b.density = p.number("beam_density");
     b.youngs_modulus = p.number("youngs_modulus");
     b.poisson_ratio = p.number("poisson_ratio");
-    b.nodes_x = whole(p, "nodes_x", "whole numbers in [2, 200]");
-    b.nodes_y = whole(p, "nodes_y", "whole numbers in [2, 40]");
+    b.nodes_x = whole(p, "nodes_x", "whole numbers in [2, 100]");
+    b.nodes_y = whole(p, "nodes_y", "whole numbers in [2, 20]");
     b.gauss_order = whole(p, "gauss_order", "whole numbers in [1, 16]");
     b.d_max = p.number("d_max");
     b.enforcement = p.choice("enforcement");
@@ -157,6 +157,9 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
     s.substeps = whole(p, "substeps", "whole numbers in [1, 1e5]");
     s.end_time = p.number("end_time");
     s.contact_velocity = p.choice("contact_velocity");
+    if (!(b.depth <= b.length))
+        p.reject("depth", "[1e-3, length = " + format_number(b.length) + "]",
+                 "a beam deeper than long is no cantilever for the beam oracles");
     if (!(s.disc_radius < 0.5 * b.length))
         p.reject("disc_radius", "(0, length / 2)", "the disc must fit on the beam's end");
     // The DEM substep against the disc's own contact spring (the wall side is checked by the
@@ -170,15 +173,15 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
                  "the DEM substep must stay below 2 sqrt(m/k) = " + format_number(dt_limit) + " s");
     if (!(s.end_time >= s.efg_time_step))
         p.reject("end_time", "[efg_time_step, 10]", "at least one EFG step");
-    // A cap on the work: 1e7 EFG steps (the oracle samples each) and 1e8 DEM substeps.
+    // A cap on the work: 1e6 EFG steps (the oracle samples each) and 1e7 DEM substeps.
     const double efg_steps = s.end_time / s.efg_time_step;
-    if (!(efg_steps <= 1e7))
+    if (!(efg_steps <= 1e6))
         p.reject("efg_time_step",
-                 "[end_time / 1e7, ...) = [" + format_number(s.end_time / 1e7) + ", ...)",
-                 "at most 1e7 EFG steps");
-    if (!(efg_steps * s.substeps <= 1e8))
-        p.reject("substeps", "[1, " + format_number(std::floor(1e8 / efg_steps)) + "]",
-                 "at most 1e8 DEM substeps");
+                 "[end_time / 1e6, ...) = [" + format_number(s.end_time / 1e6) + ", ...)",
+                 "at most 1e6 EFG steps");
+    if (!(efg_steps * s.substeps <= 1e7))
+        p.reject("substeps", "[1, " + format_number(std::floor(1e7 / efg_steps)) + "]",
+                 "at most 1e7 DEM substeps");
     return s;
 }
 

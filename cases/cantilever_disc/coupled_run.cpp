@@ -67,10 +67,22 @@ void snapshot(CantileverDiscMeasurement& out, const efg_study::BeamModel& m,
 template <class Model>
 CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) {
     const auto start = std::chrono::steady_clock::now();
+    // Setup phases (costs in units of one EFG step's back-substitution, ~dofs): the assembly
+    // at 16 Gauss points a cell, the factorisations, two solves per boundary point.
+    const double dofs = 2.0 * s.beam.nodes_x * s.beam.nodes_y;
+    const double cells = double(s.beam.nodes_x - 1) * (s.beam.nodes_y - 1);
+    PhaseProgress setup(
+        "cantilever-disc coupled run",
+        {{"assembling the EFG beam (" + std::to_string(int(dofs)) + " dofs)",
+          cells * s.beam.gauss_order * s.beam.gauss_order * 50.0},
+         {"the static state and the Newmark factorisation", 20.0 * dofs},
+         {"the contact's stable step", 4.0 * dofs * (s.beam.nodes_x + s.beam.nodes_y)}});
+    setup.begin(0);
     const efg_study::ClampedBeam beam(s.beam);
     const efg_study::BeamModel& m = beam.model;
     const double L = s.beam.length, half_depth = 0.5 * s.beam.depth;
 
+    setup.begin(1);
     // The body: the beam's weight, and its rest state under it (or the unloaded beam).
     Eigen::VectorXd external = Eigen::VectorXd::Zero(m.stiffness.rows());
     if (s.beam_gravity)
@@ -94,19 +106,19 @@ CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) 
         points.push_back(m.nodes.position(node));
     const coupling::EfgBoundary boundary(m.mls, points, chain);
     CantileverDiscMeasurement out;
+    setup.begin(2);
     const double k_contact = std::max(s.normal_stiffness, s.friction > 0 ? s.shear_stiffness : 0.0);
     const auto stability = coupling::interface_stability(boundary, beam.mass, k_contact,
                                                          s.disc_mass(), s.newmark_gamma);
     out.interface_stable_step = stability.stable_step;
-    if (s.check_interface_stability && !(s.efg_time_step / s.substeps < stability.stable_step))
+    if (s.check_interface_stability && !(s.efg_time_step < stability.stable_step))
         throw UsageError("parameter efg_time_step = " + format_number(s.efg_time_step) +
-                         " s with substeps = " + std::to_string(s.substeps) +
-                         ": the DEM substep must stay below the contact's stable "
-                         "step 2 / sqrt(k (1/m_disc + g)) = " +
-                         format_number(stability.stable_step) +
-                         " s (g = " + format_number(stability.inverse_mass) +
-                         " 1/kg, the body's point inverse mass at boundary point " +
-                         std::to_string(stability.point) + ")");
+                         " s is outside (0, " + format_number(stability.stable_step) +
+                         "): the coupled contact's stable step sqrt(2 / gamma) / sqrt(k (1/m_disc "
+                         "+ g)), g = " +
+                         format_number(stability.inverse_mass) +
+                         " 1/kg the body's point inverse mass at boundary point " +
+                         std::to_string(stability.point));
 
     dem::Scene<2> scene;
     scene.gravity = Vec2(0.0, -s.gravity);

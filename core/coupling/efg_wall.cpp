@@ -60,15 +60,16 @@ void EfgBoundaryWall::transform(const dem::Rotation<2>& rotation, const Vec2& ce
     dem::transform_vertices<2>(vertices_, rotation, centre, translation);
 }
 
-BoundaryLocation EfgBoundaryWall::locate(const Vec2& x, int feature) const {
-    const int last_segment = int(vertices_.size()) - 2;
+BoundaryLocation EfgBoundaryWall::locate(const Vec2& x, int feature,
+                                         const std::vector<Vec2>& vertices) {
+    const int last_segment = int(vertices.size()) - 2;
     if (feature % 2 == 1) { // vertex j
         const int j = feature / 2;
         return j <= last_segment ? BoundaryLocation{j, 0.0} : BoundaryLocation{last_segment, 1.0};
     }
     const int k = feature / 2;
-    const double s = geometry::closest_segment_parameter<2>(x, vertices_[std::size_t(k)],
-                                                            vertices_[std::size_t(k) + 1]);
+    const double s = geometry::closest_segment_parameter<2>(x, vertices[std::size_t(k)],
+                                                            vertices[std::size_t(k) + 1]);
     return {k, std::clamp(s, 0.0, 1.0)};
 }
 

@@ -54,8 +54,12 @@ class EfgBoundaryWall final : public dem::Wall<2> {
     double deform(double dt) override;
 
     /// The contact at x on `feature` located on the chain (a vertex j is segment j at s = 0,
-    /// or the last segment at s = 1).
-    BoundaryLocation locate(const Vec2& x, int feature) const;
+    /// or the last segment at s = 1), on the current shape or on `vertices` (a shape the
+    /// caller kept: the one the contact was evaluated against).
+    BoundaryLocation locate(const Vec2& x, int feature) const {
+        return locate(x, feature, vertices_);
+    }
+    static BoundaryLocation locate(const Vec2& x, int feature, const std::vector<Vec2>& vertices);
 
     const std::vector<Vec2>& vertices() const { return vertices_; }
     const std::vector<Vec2>& vertex_velocities() const { return vertex_velocity_; }

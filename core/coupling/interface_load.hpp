@@ -23,12 +23,20 @@ template <class Model> Vec2 force_on_particle(const dem::Contact<2, Model>& c) {
     return f;
 }
 
+/// The state a step's contacts were evaluated in: the particles' centres and the wall's shape
+/// at the force level (the solver's step() drifts both after evaluating).
+struct ContactState {
+    std::vector<Vec2> centres;
+    std::vector<Vec2> vertices;
+};
+
 /// Adds weight * Phi(X_H)^T (-F) into `force_vector` (size 2N) for every contact of `contacts`
-/// on the wall with scene index `wall_index`; returns the sum of the reactions -F [N]
+/// on the wall with scene index `wall_index`, each located with the centres and wall shape of
+/// `state` (the ones it was evaluated with); returns the sum of the reactions -F [N]
 /// (unweighted).
 template <class Model>
 Vec2 add_interface_loads(const EfgBoundaryWall& wall, int wall_index,
-                         const dem::ContactList<2, Model>& contacts,
+                         const dem::ContactList<2, Model>& contacts, const ContactState& state,
                          const dem::Particles<2>& particles, double weight,
                          Eigen::VectorXd& force_vector) {
     Vec2 resultant = Vec2::Zero();
@@ -36,8 +44,8 @@ Vec2 add_interface_loads(const EfgBoundaryWall& wall, int wall_index,
         if (c.kind != dem::PartnerKind::wall || c.partner != wall_index) continue;
         const auto i = std::size_t(c.particle);
         const Vec2 reaction = -force_on_particle(c);
-        const BoundaryLocation at =
-            wall.locate(c.point(particles.position[i], particles.radius[i]), c.feature);
+        const BoundaryLocation at = EfgBoundaryWall::locate(
+            c.point(state.centres[i], particles.radius[i]), c.feature, state.vertices);
         efg::add_point_load(wall.boundary().approximation(),
                             wall.boundary().material_point(at.segment, at.fraction),
                             Vec2(weight * reaction), force_vector);

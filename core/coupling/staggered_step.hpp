@@ -25,7 +25,8 @@
 // element's own limit: Dt_E < sqrt(2 / gamma) / omega_c, omega_c^2 = k (1/m_disc +
 // lambda_max(Phi M^-1 Phi^T)), the contact spring between the disc and the body's point
 // inverse mass (interface_stability.hpp; the stress test coupling_stability measures the
-// actual limit: 1.02 of it for average acceleration, 1.17 for the thesis's 1.5 / 0.8).
+// actual limit: 1.09 of it frictionless and 1.00 with friction 0.5 for average
+// acceleration, 1.14 for the thesis's 1.5 / 0.8).
 //
 // Energy (tracked): the body's kinetic and strain energy, the work of the external (constant)
 // load and of the interface loads, each a trapezoid over the EFG step (exact for Newmark's
@@ -72,8 +73,9 @@ template <class Model> class StaggeredCoupling {
             throw std::invalid_argument("substeps = " + std::to_string(substeps) +
                                         ": allowed integers >= 1");
         interface_ = Eigen::VectorXd::Zero(external_.size());
-        add_interface_loads(wall_, wall_index_, solver_.contacts(), solver_.scene().particles, 1.0,
-                            interface_);
+        keep_state(); // the constructor's evaluation: the initial state
+        add_interface_loads(wall_, wall_index_, solver_.contacts(), state_,
+                            solver_.scene().particles, 1.0, interface_);
         newmark_.initialise(initial_displacement, initial_velocity, external_ + interface_);
         ledger_.kinetic = newmark_.kinetic_energy();
         ledger_.strain = newmark_.strain_energy();
@@ -101,11 +103,12 @@ template <class Model> class StaggeredCoupling {
         wall_.set_contact_velocity((start - wall_parameters_) / first);
         for (int j = 0; j < substeps_; ++j) {
             if (j == 1) wall_.set_contact_velocity(step_velocity);
+            if (j == substeps_ - 1) keep_state(); // the last substep's force level
             solver_.step();
         }
         wall_parameters_ = previous_u + dt * step_velocity; // U~_{n+1}: the last force level
         interface_.setZero();
-        resultant_ = add_interface_loads(wall_, wall_index_, solver_.contacts(),
+        resultant_ = add_interface_loads(wall_, wall_index_, solver_.contacts(), state_,
                                          solver_.scene().particles, 1.0, interface_);
         newmark_.step(external_ + interface_);
         ++steps_;
@@ -138,6 +141,13 @@ template <class Model> class StaggeredCoupling {
     }
 
   private:
+    /// The centres and wall shape the next force evaluation uses (step() drifts both after it,
+    /// so a contact located afterwards would be off by dt v: a first-order error in X_H).
+    void keep_state() {
+        state_.centres = solver_.scene().particles.position;
+        state_.vertices = wall_.vertices();
+    }
+
     dem::Solver<2, Model>& solver_;
     int wall_index_;
     EfgBoundaryWall& wall_;
@@ -145,6 +155,7 @@ template <class Model> class StaggeredCoupling {
     Eigen::VectorXd external_, interface_;
     Eigen::VectorXd wall_parameters_; ///< U of the wall's shape at the DEM's last force level
     Vec2 resultant_ = Vec2::Zero();
+    ContactState state_;
     int substeps_;
     long steps_ = 0;
     BodyLedger ledger_;

@@ -1,5 +1,6 @@
 #include "oracles/beam/timoshenko_tip_mass.hpp"
 
+#include "oracles/beam/cantilever_tip_mass.hpp"
 #include "oracles/common/brent_root.hpp"
 
 #include <Eigen/Dense>
@@ -100,10 +101,11 @@ namespace {
 std::vector<double> scan_frequencies(const BeamSection& b, double tip_mass, int count,
                                      bool required) {
     validate(b, tip_mass, count);
-    // Below every frequency of the beam: the massless-beam tip-mass frequency is an upper
-    // bound of the first (Rayleigh) and a tip mass lowers each; start well below the
-    // Euler-Bernoulli bare beam's first and scan upward in steps of 0.2 %.
-    const double start = 1e-3 * euler_bernoulli_cantilever_frequencies(b, 1)[0];
+    // Below every frequency: Rayleigh's tip-mass frequency bounds the Euler-Bernoulli first
+    // from above, and shear lowers it by at most sqrt(1 + 3 E I / (kappa G A L^2)) (a few for
+    // any beam no deeper than long); start a hundred times below and scan upward in steps of
+    // 0.2 %.
+    const double start = 1e-2 * rayleigh_tip_mass_frequency(b, tip_mass);
     const double top = cutoff(b);
     const auto det = [&](double w) { return harmonic(b, tip_mass, w).conditions.determinant(); };
     std::vector<double> out;
