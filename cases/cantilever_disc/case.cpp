@@ -42,7 +42,9 @@
 //   at the first step with the force at the disc's weight (Fig. 6-9's T/4): sigma_xx through
 //   the depth at x = 0.3 L and 0.5 L and the deflection line, beside Euler-Bernoulli's static
 //   values under the load of that step (eq. 6.63-6.64).
-// Labels: verification (coupling_unit), stress (cli_bad_input).
+// Labels: verification (study cantilever_disc.thesis), unit (coupling_unit,
+//   beam_tip_mass_oracles), stress (coupling_stability: the stable step against its estimate;
+//   run_fuzz, parameter_fuzz).
 // Sample runs:
 //   demefg run cantilever-disc --out out/cd
 //   demefg run cantilever-disc --set disc_thickness=0.025 --set newmark=thesis
@@ -162,8 +164,9 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
                  "a beam deeper than long is no cantilever for the beam oracles");
     if (!(s.disc_radius < 0.5 * b.length))
         p.reject("disc_radius", "(0, length / 2)", "the disc must fit on the beam's end");
-    // The DEM substep against the disc's own contact spring (the wall side is checked by the
-    // coupling's gain): dt < 2 sqrt(m / k), k the stiffer of the two springs.
+    // The DEM substep against the disc's own contact spring (the EFG step against the
+    // contact with the body, after the body is built: coupled_run.cpp): dt < 2 sqrt(m / k),
+    // k the stiffer of the two springs.
     const double k = std::max(s.normal_stiffness, s.friction > 0 ? s.shear_stiffness : 0.0);
     const double dt_limit = 2.0 * std::sqrt(s.disc_mass() / k);
     if (!(s.efg_time_step / s.substeps < dt_limit))
@@ -187,12 +190,14 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
 
 namespace {
 
+/// The outputs both engines give, in one order.
 void put_common(CaseResult& r, double peak, double time_of_peak, std::optional<double> time_weight,
-                double tip_max) {
+                double tip_max, double time_of_max) {
     r.output("peak_contact_force", peak);
     r.output("time_of_peak", time_of_peak);
     r.output("time_force_equals_weight", time_weight);
     r.output("tip_deflection_max", tip_max);
+    r.output("time_of_max_deflection", time_of_max);
 }
 
 } // namespace
@@ -206,8 +211,7 @@ CaseInfo cantilever_disc_case_info() {
         CaseResult r;
         r.engine = "coupled";
         put_common(r, m.peak_contact_force, m.time_of_peak, m.time_force_equals_weight,
-                   m.tip_deflection_max);
-        r.output("time_of_max_deflection", m.time_of_max_deflection);
+                   m.tip_deflection_max, m.time_of_max_deflection);
         r.output("centroid_past_end_time", m.centroid_past_end_time);
         r.output("fall_off_time", m.fall_off_time);
         r.output("separation_time", m.separation_time);
@@ -235,8 +239,7 @@ CaseInfo cantilever_disc_case_info() {
         CaseResult r;
         r.engine = "oracle";
         put_common(r, o.peak_contact_force, o.time_of_peak, o.time_force_equals_weight,
-                   o.tip_deflection_max);
-        r.output("time_of_max_deflection", o.time_of_max_deflection);
+                   o.tip_deflection_max, o.time_of_max_deflection);
         r.output("first_period", o.first_period);
         r.output("euler_bernoulli_tip_deflection_max", eb.tip_deflection_max);
         r.output("euler_bernoulli_time_of_max_deflection", eb.time_of_max_deflection);

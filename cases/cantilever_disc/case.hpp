@@ -5,6 +5,7 @@
 #include "cases/cantilever_efg/cantilever.hpp"
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/parameters.hpp"
+#include "oracles/beam/cantilever_frequencies.hpp"
 
 #include <optional>
 #include <string>
@@ -78,6 +79,9 @@ struct CantileverDiscOracle {
 };
 
 enum class BeamTheory { timoshenko, euler_bernoulli };
+/// The beam theories' section of the EFG beam (plane stress, thickness t): A = D t,
+/// I = t D^3 / 12, G = E / (2 (1 + nu)), Cowper's kappa.
+oracle::BeamSection cantilever_disc_section(const CantileverEfgParameters& beam);
 CantileverDiscOracle cantilever_disc_oracle(const CantileverDiscSetup& s, int modes = 12,
                                             BeamTheory theory = BeamTheory::timoshenko);
 

@@ -17,19 +17,19 @@
 
 namespace demefg::cases {
 
-namespace {
-
-oracle::BeamSection section(const CantileverDiscSetup& s) {
+oracle::BeamSection cantilever_disc_section(const CantileverEfgParameters& b) {
     oracle::BeamSection beam;
-    beam.length = s.beam.length;
-    beam.youngs_modulus = s.beam.youngs_modulus;
-    beam.shear_modulus = s.beam.youngs_modulus / (2.0 * (1.0 + s.beam.poisson_ratio));
-    beam.density = s.beam.density;
-    beam.area = s.beam.depth * s.beam.thickness;
-    beam.second_moment = s.beam.thickness * std::pow(s.beam.depth, 3) / 12.0;
-    beam.shear_coefficient = oracle::rectangular_shear_coefficient(s.beam.poisson_ratio);
+    beam.length = b.length;
+    beam.youngs_modulus = b.youngs_modulus;
+    beam.shear_modulus = b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
+    beam.density = b.density;
+    beam.area = b.depth * b.thickness;
+    beam.second_moment = b.thickness * b.depth * b.depth * b.depth / 12.0;
+    beam.shear_coefficient = oracle::rectangular_shear_coefficient(b.poisson_ratio);
     return beam;
 }
+
+namespace {
 
 /// The tip response of a list of modes (omega_k, w_k(L)^2 / (omega_k^2 m_k)) to P at t >= 0.
 struct ModalResponse {
@@ -83,7 +83,7 @@ void sample(const CantileverDiscSetup& s, const ModalResponse& r, CantileverDisc
 
 CantileverDiscOracle cantilever_disc_oracle(const CantileverDiscSetup& s, int modes,
                                             BeamTheory theory) {
-    const oracle::BeamSection beam = section(s);
+    const oracle::BeamSection beam = cantilever_disc_section(s.beam);
     ModalResponse r;
     r.load = s.disc_weight();
     if (theory == BeamTheory::timoshenko) {

@@ -44,18 +44,6 @@ double mean_deflection(const CantileverDiscMeasurement& m, double dt, double t0,
     return sum / weight;
 }
 
-oracle::BeamSection section_of(const CantileverEfgParameters& b) {
-    oracle::BeamSection s;
-    s.length = b.length;
-    s.youngs_modulus = b.youngs_modulus;
-    s.shear_modulus = b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
-    s.density = b.density;
-    s.area = b.depth * b.thickness;
-    s.second_moment = b.thickness * b.depth * b.depth * b.depth / 12.0;
-    s.shear_coefficient = oracle::rectangular_shear_coefficient(b.poisson_ratio);
-    return s;
-}
-
 /// The EFG beam's static tip deflection at (L, 0) under P at the top corner, relative to
 /// Timoshenko's P (L^3/(3EI) + L/(kappa G A)) - 1: the discretisation's share of the gap.
 double static_error(const CantileverEfgParameters& b) {
@@ -65,7 +53,7 @@ double static_error(const CantileverEfgParameters& b) {
     efg::add_point_load(beam.model.mls, {b.length, 0.5 * b.depth}, {0.0, -load}, f);
     const Eigen::VectorXd u = efg::StaticSolver(beam.model.stiffness).solve(f);
     const double w = -efg::displacement_at(beam.model.mls, u, {b.length, 0.0}).y();
-    return w / (load * oracle::timoshenko_static_tip_flexibility(section_of(b))) - 1.0;
+    return w / (load * oracle::timoshenko_static_tip_flexibility(cantilever_disc_section(b))) - 1.0;
 }
 
 } // namespace
@@ -96,7 +84,7 @@ Study cantilever_disc_thesis(const StudyOptions&) {
         "substep each) converges at the second order of the Hughes-Liu scheme with average "
         "acceleration (its tail at least half of it).";
     const CantileverDiscSetup base = thesis_setup();
-    const oracle::BeamSection section = section_of(base.beam);
+    const oracle::BeamSection section = cantilever_disc_section(base.beam);
     const double flex = oracle::timoshenko_static_tip_flexibility(section);
     const double contact_share = 1.0 / (base.normal_stiffness * flex);
 

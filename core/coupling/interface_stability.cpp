@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -27,7 +28,7 @@ InterfaceStability interface_stability(const EfgBoundary& boundary, const efg::S
                                     "is the density positive?");
     const auto& mls = boundary.approximation();
     InterfaceStability worst;
-    worst.stable_step = INFINITY;
+    worst.stable_step = std::numeric_limits<double>::infinity();
     for (int k = 0; k < boundary.size(); ++k) {
         const Vec2& x = boundary.reference()[std::size_t(k)];
         Eigen::Matrix2d g;
