@@ -71,7 +71,8 @@ BOOST_AUTO_TEST_CASE(
 BOOST_AUTO_TEST_CASE(
     the_contact_velocity_rules_agree_on_linear_fields_and_differ_on_a_quadratic,
     *boost::unit_test::description(
-        "for U'_I = a + B x_I both rules give a + B X_H (MLS reproduces linear fields, eq. 6.40 "
+        "for U'_I = a + B x_I all three rules give a + B X_H (MLS reproduces linear fields, eq. "
+        "6.40 "
         "interpolates them exactly); for U'_I = (x_I^2, 0) the thesis rule is the chord "
         "(x_i^2 + x_{i+1}^2)/2 at mid-segment while the consistent rule is sum phi_I x_I^2, "
         "which differs from it by a fraction of h^2 (MLS is not interpolating)")) {
@@ -93,6 +94,8 @@ BOOST_AUTO_TEST_CASE(
                 boundary.contact_velocity(ContactVelocityRule::thesis_linear, k, s, linear);
             BOOST_TEST((v1 - (a + B * X)).norm() < 1e-13);
             BOOST_TEST((v2 - (a + B * X)).norm() < 1e-13);
+            const Vec2 v3 = boundary.contact_velocity(ContactVelocityRule::polyline, k, s, linear);
+            BOOST_TEST((v3 - (a + B * X)).norm() < 1e-13);
         }
     const double h = 0.2;
     const Vec2 xi = boundary.reference()[2], xj = boundary.reference()[3];
@@ -109,45 +112,47 @@ BOOST_AUTO_TEST_CASE(
     a_reaction_enters_the_load_vector_with_its_resultant_and_moment,
     *boost::unit_test::description(
         "a disc pressed into the top edge between nodes, and one at the convex corner: the "
-        "nodal forces Phi(X_H)^T(-F) sum to -F and their moment about the origin is "
+        "nodal forces Phi(X_H)^T(-F) (consistent rule) or (1 - s) Phi(X_k)^T(-F) + "
+        "s Phi(X_k+1)^T(-F) (polyline rule) sum to -F and their moment about the origin is "
         "X_H x (-F), to 1e-12 relative; the corner disc has one contact, a vertex")) {
     Body b;
     const coupling::EfgBoundary boundary(b.mls, b.points(), b.chain);
     using Model = dem::ContactModel<dem::normal::Hooke, dem::damping::None>;
-    for (const Vec2& centre :
-         {Vec2(0.47, 0.2 + 0.05 - 1e-3), Vec2(1.0 + 1e-3, 0.2 + 0.05 - 1e-3)}) {
-        dem::Scene<2> scene;
-        dem::Material disc;
-        disc.normal_stiffness = 1e6;
-        scene.materials = {disc, dem::Material{}};
-        auto& wall = scene.add_wall(
-            coupling::EfgBoundaryWall(boundary, coupling::ContactVelocityRule::consistent));
-        wall.material = 1;
-        scene.particles.add(centre, Vec2::Zero(), 0.05, 1.0, false, 0);
-        dem::SolverOptions o;
-        o.dt = 1e-5;
-        dem::Solver<2, Model> solver(scene, Model{}, o);
-        BOOST_TEST_REQUIRE(solver.contacts().size() == 1u);
-        const auto& c = solver.contacts()[0];
-        const bool corner = centre.x() > 1.0;
-        BOOST_TEST((c.feature % 2 == 1) == corner); // odd features are vertices
-        Eigen::VectorXd f = Eigen::VectorXd::Zero(2 * b.nodes.size());
-        const Vec2 resultant = coupling::add_interface_loads(
-            wall, 0, solver.contacts(), {scene.particles.position, wall.vertices()},
-            scene.particles, 1.0, f);
-        const Vec2 reaction = -coupling::force_on_particle(c);
-        BOOST_TEST((resultant - reaction).norm() == 0.0);
-        Vec2 sum = Vec2::Zero();
-        double moment = 0.0;
-        for (int i = 0; i < b.nodes.size(); ++i) {
-            sum += f.segment<2>(2 * i);
-            moment += cross(b.nodes.position(i), f.segment<2>(2 * i));
+    for (const auto rule :
+         {coupling::ContactVelocityRule::consistent, coupling::ContactVelocityRule::polyline})
+        for (const Vec2& centre :
+             {Vec2(0.47, 0.2 + 0.05 - 1e-3), Vec2(1.0 + 1e-3, 0.2 + 0.05 - 1e-3)}) {
+            dem::Scene<2> scene;
+            dem::Material disc;
+            disc.normal_stiffness = 1e6;
+            scene.materials = {disc, dem::Material{}};
+            auto& wall = scene.add_wall(coupling::EfgBoundaryWall(boundary, rule));
+            wall.material = 1;
+            scene.particles.add(centre, Vec2::Zero(), 0.05, 1.0, false, 0);
+            dem::SolverOptions o;
+            o.dt = 1e-5;
+            dem::Solver<2, Model> solver(scene, Model{}, o);
+            BOOST_TEST_REQUIRE(solver.contacts().size() == 1u);
+            const auto& c = solver.contacts()[0];
+            const bool corner = centre.x() > 1.0;
+            BOOST_TEST((c.feature % 2 == 1) == corner); // odd features are vertices
+            Eigen::VectorXd f = Eigen::VectorXd::Zero(2 * b.nodes.size());
+            const Vec2 resultant = coupling::add_interface_loads(
+                wall, 0, solver.contacts(), {scene.particles.position, wall.vertices()},
+                scene.particles, 1.0, f);
+            const Vec2 reaction = -coupling::force_on_particle(c);
+            BOOST_TEST((resultant - reaction).norm() == 0.0);
+            Vec2 sum = Vec2::Zero();
+            double moment = 0.0;
+            for (int i = 0; i < b.nodes.size(); ++i) {
+                sum += f.segment<2>(2 * i);
+                moment += cross(b.nodes.position(i), f.segment<2>(2 * i));
+            }
+            const auto at = wall.locate(c.point(centre, 0.05), c.feature);
+            const Vec2 X = boundary.material_point(at.segment, at.fraction);
+            BOOST_TEST((sum - reaction).norm() < 1e-12 * reaction.norm());
+            BOOST_TEST(std::abs(moment - cross(X, reaction)) < 1e-12 * reaction.norm());
         }
-        const auto at = wall.locate(c.point(centre, 0.05), c.feature);
-        const Vec2 X = boundary.material_point(at.segment, at.fraction);
-        BOOST_TEST((sum - reaction).norm() < 1e-12 * reaction.norm());
-        BOOST_TEST(std::abs(moment - cross(X, reaction)) < 1e-12 * reaction.norm());
-    }
 }
 
 BOOST_AUTO_TEST_CASE(

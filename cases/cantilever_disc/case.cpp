@@ -15,8 +15,10 @@
 //
 // Coupling (core/coupling): the wall is the polyline through the boundary nodes' deformed
 //   positions X + u^h(X); disc-segment and disc-point contacts (the corner is one point
-//   contact, Fig. 6-4 b); contact velocity consistent (sum phi_I U'_I) or thesis_linear
-//   (eq. 6.40, nodal parameters interpolated); reactions as point loads Phi(X_H)^T(-F);
+//   contact, Fig. 6-4 b); contact velocity consistent (sum phi_I U'_I), thesis_linear
+//   (eq. 6.40, nodal parameters interpolated) or polyline (the points' u'^h interpolated, the
+//   reaction split between the segment's points: work-consistent with the wall the disc
+//   touches); reactions as point loads Phi(X_H)^T(-F);
 //   Newmark (gamma, beta; default average acceleration, thesis 1.5 / 0.8) with substeps DEM
 //   steps per EFG step (eq. 6.47), the interface force lagged one EFG step.
 // Readings: the thesis gives no friction coefficient (k_s without mu); PFC's default friction
@@ -78,9 +80,9 @@ Parameters cantilever_disc_parameters() {
             number("youngs_modulus", "Pa", 2.1e8, closed(1e3, 1e13), "beam Young's modulus E"),
             number("poisson_ratio", "-", 0.3, Range{-1.0, 0.5, false, false},
                    "beam Poisson's ratio nu"),
-            number("nodes_x", "-", 20.0, Range{2.0, 100.0, true, true}, "EFG nodes along x"),
-            number("nodes_y", "-", 4.0, Range{2.0, 20.0, true, true}, "EFG nodes along y"),
-            number("gauss_order", "-", 4.0, Range{1.0, 16.0, true, true},
+            number("nodes_x", "-", 20.0, Range{2.0, 80.0, true, true}, "EFG nodes along x"),
+            number("nodes_y", "-", 4.0, Range{2.0, 16.0, true, true}, "EFG nodes along y"),
+            number("gauss_order", "-", 4.0, Range{1.0, 8.0, true, true},
                    "Gauss points per cell and axis"),
             number("d_max", "-", 2.0, Range{1.0, 4.0, false, true},
                    "support half-width / node spacing"),
@@ -108,8 +110,10 @@ Parameters cantilever_disc_parameters() {
             number("substeps", "-", double(d.substeps), Range{1.0, 1e5, true, true},
                    "DEM steps per EFG step (eq. 6.47)"),
             number("end_time", "s", d.end_time, Range{0.0, 10.0, false, true}, "simulated time"),
-            choice("contact_velocity", {"consistent", "thesis_linear"}, d.contact_velocity,
-                   "v_H = sum phi_I(X_H) U'_I, or eq. 6.40 on nodal parameters"),
+            choice("contact_velocity", {"polyline", "consistent", "thesis_linear"},
+                   d.contact_velocity,
+                   "v_H = sum phi_I(X_H) U'_I and the load Phi(X_H)^T F; eq. 6.40 on nodal "
+                   "parameters; or the points' velocities and the load split along the segment"),
         });
 }
 
@@ -132,9 +136,9 @@ CantileverDiscSetup cantilever_disc_setup(const Parameters& p) {
     b.density = p.number("beam_density");
     b.youngs_modulus = p.number("youngs_modulus");
     b.poisson_ratio = p.number("poisson_ratio");
-    b.nodes_x = whole(p, "nodes_x", "whole numbers in [2, 100]");
-    b.nodes_y = whole(p, "nodes_y", "whole numbers in [2, 20]");
-    b.gauss_order = whole(p, "gauss_order", "whole numbers in [1, 16]");
+    b.nodes_x = whole(p, "nodes_x", "whole numbers in [2, 80]");
+    b.nodes_y = whole(p, "nodes_y", "whole numbers in [2, 16]");
+    b.gauss_order = whole(p, "gauss_order", "whole numbers in [1, 8]");
     b.d_max = p.number("d_max");
     b.enforcement = p.choice("enforcement");
     if (b.enforcement == "penalty") b.penalty_factor = p.number("penalty_factor");

@@ -30,7 +30,7 @@ struct CantileverDiscSetup {
     double efg_time_step = 1e-4; ///< Dt_E [s]
     int substeps = 10;           ///< DEM substeps per EFG step (dt = Dt_E / substeps)
     double end_time = 0.15;      ///< [s]
-    std::string contact_velocity = "consistent"; ///< consistent | thesis_linear
+    std::string contact_velocity = "consistent"; ///< consistent | thesis_linear | polyline
     /// Refuse a DEM substep above the contact's stable-step estimate (off only for the stress
     /// test that measures the actual limit).
     bool check_interface_stability = true;

@@ -67,22 +67,12 @@ void snapshot(CantileverDiscMeasurement& out, const efg_study::BeamModel& m,
 template <class Model>
 CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) {
     const auto start = std::chrono::steady_clock::now();
-    // Setup phases (costs in units of one EFG step's back-substitution, ~dofs): the assembly
-    // at 16 Gauss points a cell, the factorisations, two solves per boundary point.
-    const double dofs = 2.0 * s.beam.nodes_x * s.beam.nodes_y;
-    const double cells = double(s.beam.nodes_x - 1) * (s.beam.nodes_y - 1);
-    PhaseProgress setup(
-        "cantilever-disc coupled run",
-        {{"assembling the EFG beam (" + std::to_string(int(dofs)) + " dofs)",
-          cells * s.beam.gauss_order * s.beam.gauss_order * 50.0},
-         {"the static state and the Newmark factorisation", 20.0 * dofs},
-         {"the contact's stable step", 4.0 * dofs * (s.beam.nodes_x + s.beam.nodes_y)}});
-    setup.begin(0);
+    // The setup prints nothing: a refusal of the EFG step (below) must be the run's only
+    // line on stderr, and the node caps (80 x 16) keep the setup near a second.
     const efg_study::ClampedBeam beam(s.beam);
     const efg_study::BeamModel& m = beam.model;
     const double L = s.beam.length, half_depth = 0.5 * s.beam.depth;
 
-    setup.begin(1);
     // The body: the beam's weight, and its rest state under it (or the unloaded beam).
     Eigen::VectorXd external = Eigen::VectorXd::Zero(m.stiffness.rows());
     if (s.beam_gravity)
@@ -106,7 +96,6 @@ CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) 
         points.push_back(m.nodes.position(node));
     const coupling::EfgBoundary boundary(m.mls, points, chain);
     CantileverDiscMeasurement out;
-    setup.begin(2);
     const double k_contact = std::max(s.normal_stiffness, s.friction > 0 ? s.shear_stiffness : 0.0);
     const auto stability = coupling::interface_stability(boundary, beam.mass, k_contact,
                                                          s.disc_mass(), s.newmark_gamma);
@@ -136,11 +125,17 @@ CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) 
     wall.set_state(u0, v0);
     const std::size_t corner = std::size_t(s.beam.nodes_x - 1);
     const Vec2 corner0 = wall.vertices()[corner];
-    // Released at rest touching the (deformed) upper right corner, its centroid start_inset
-    // inside the end (thesis §6.4.1.1: "1e-3 mm").
+    // Released at rest touching the (deformed) beam with its centroid start_inset inside the
+    // end (thesis §6.4.1.1: "1e-3 mm"): at the corner's height plus r, lowered until its
+    // distance to the wall is r (the distance falls 1:1 with the height over a top whose
+    // slope is small; the corner or the top segment under it, whichever is nearer).
     const double r = s.disc_radius;
-    const Vec2 centre0 =
-        corner0 + Vec2(-s.start_inset, std::sqrt(r * r - s.start_inset * s.start_inset));
+    Vec2 centre0 = corner0 + Vec2(-s.start_inset, r);
+    for (int k = 0; k < 100; ++k) {
+        const double gap = wall.distance(centre0) - r;
+        centre0.y() -= gap;
+        if (std::abs(gap) <= 1e-15 * r) break;
+    }
     scene.particles.add(centre0, Vec2::Zero(), r, s.disc_mass(), false, 0);
 
     dem::SolverOptions o;

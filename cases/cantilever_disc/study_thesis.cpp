@@ -198,7 +198,7 @@ Study cantilever_disc_thesis(const StudyOptions&) {
                         "interface_energy_error_J",
                         "algorithmic_loss_J",
                         "wall_s"};
-    for (const char* rule : {"consistent", "thesis_linear"})
+    for (const char* rule : {"consistent", "thesis_linear", "polyline"})
         for (bool thesis_newmark : {false, true})
             for (double friction : {0.0, 0.5}) {
                 CantileverDiscSetup c = base;
@@ -221,6 +221,24 @@ Study cantilever_disc_thesis(const StudyOptions&) {
                             std::abs(m.energy_drift) < 1e-3, d.str());
                 }
             }
+    // A start 2 cm inside the end: the disc on the top segment's interior (a disc-segment
+    // contact, where the rules' load points differ), not on the corner.
+    for (const char* rule : {"consistent", "thesis_linear", "polyline"}) {
+        CantileverDiscSetup c = base;
+        c.contact_velocity = rule;
+        c.start_inset = 0.02;
+        const CantileverDiscMeasurement m = run_cantilever_disc(c);
+        variants.add_row({std::string(rule) + ", start 0.02 m inside", std::string("1/2 / 1/4"),
+                          0.0, m.tip_deflection_max, m.time_of_max_deflection, m.peak_contact_force,
+                          m.energy_drift, m.interface_energy_error, m.algorithmic_loss,
+                          m.wall_seconds});
+        std::ostringstream d;
+        d << fmt(m.energy_drift) << " of m g w_max";
+        s.check(std::string(rule) +
+                    ", the disc started on the top segment 0.02 m inside the end: energy drift "
+                    "below 1e-3 m g w_max",
+                std::abs(m.energy_drift) < 1e-3, d.str());
+    }
     s.tables.push_back(variants);
 
     // 4. The EFG step: convergence of the tip deflection's mean over [0.098, 0.1] s and cost

@@ -8,14 +8,23 @@
 namespace demefg::coupling {
 
 ContactVelocityRule contact_velocity_rule(const std::string& name) {
+    if (name == "polyline") return ContactVelocityRule::polyline;
     if (name == "consistent") return ContactVelocityRule::consistent;
     if (name == "thesis_linear") return ContactVelocityRule::thesis_linear;
     throw std::invalid_argument("contact_velocity = " + name +
-                                ": allowed consistent | thesis_linear");
+                                ": allowed polyline | consistent | thesis_linear");
 }
 
 std::string to_string(ContactVelocityRule rule) {
-    return rule == ContactVelocityRule::consistent ? "consistent" : "thesis_linear";
+    switch (rule) {
+    case ContactVelocityRule::polyline:
+        return "polyline";
+    case ContactVelocityRule::consistent:
+        return "consistent";
+    case ContactVelocityRule::thesis_linear:
+        break;
+    }
+    return "thesis_linear";
 }
 
 EfgBoundary::EfgBoundary(const efg::MlsApproximation& approximation, std::vector<Vec2> reference,
@@ -85,8 +94,11 @@ Vec2 EfgBoundary::contact_velocity(ContactVelocityRule rule, int segment, double
         if (fraction >= 1.0) return vj;
         return vi + fraction * (vj - vi); // eq. 6.40
     }
-    if (fraction <= 0.0) return efg::displacement(shapes_[k], parameter_velocities);
-    if (fraction >= 1.0) return efg::displacement(shapes_[k + 1], parameter_velocities);
+    const Vec2 vi = efg::displacement(shapes_[k], parameter_velocities);
+    if (fraction <= 0.0) return vi;
+    const Vec2 vj = efg::displacement(shapes_[k + 1], parameter_velocities);
+    if (fraction >= 1.0) return vj;
+    if (rule == ContactVelocityRule::polyline) return vi + fraction * (vj - vi);
     approximation_->evaluate(material_point(segment, fraction), scratch_);
     return efg::displacement(scratch_, parameter_velocities);
 }

@@ -6,12 +6,22 @@
 // boundary is never drawn through x_I + U_I. The deformed boundary is the polyline through
 // the x_k (the DEM wall, efg_wall.hpp).
 //
-// The velocity of the boundary's material point X_H under a contact, two rules:
-//   consistent     v_H = sum_I phi_I(X_H) U'_I (the approximation's own velocity there);
+// The velocity of the boundary's material point X_H under a contact, and where its reaction
+// goes (interface_load.hpp), three rules:
+//   polyline       v_H = (1 - s) v_k + s v_{k+1}, the points' velocities u'^h(X_k) interpolated
+//                  along the segment, and the reaction spread the same way, (1 - s) to X_k and
+//                  s to X_{k+1} (each by its Phi(X)^T): the wall the disc touches is the
+//                  polyline, so the work the reaction does on the body equals the work the
+//                  wall does on the disc (energy-consistent; the default);
+//   consistent     v_H = sum_I phi_I(X_H) U'_I (the approximation's own velocity there), the
+//                  reaction as the point load Phi(X_H)^T F (thesis eq. 6.42): consistent with
+//                  the MLS field, not with the polyline the disc touches — where u^h curves
+//                  between the points the pair does net work;
 //   thesis_linear  thesis eq. 6.40-6.41: v_H = v_i + (l_iH / l_i,i+1)(v_{i+1} - v_i) with v_i
 //                  the NODAL PARAMETERS U'_i of the boundary nodes i, i+1 (the thesis's chain
-//                  is made of nodes), v_H = v_j at a vertex. Needs every point to be a node.
-// The two differ by the approximation's non-interpolation (parameters vs values) and by the
+//                  is made of nodes), v_H = v_j at a vertex, and the point load Phi(X_H)^T F.
+//                  Needs every point to be a node.
+// They differ by the approximation's non-interpolation (parameters vs values) and by the
 // curvature of u^h between the points; the cases measure the difference.
 #pragma once
 
@@ -26,8 +36,9 @@ namespace demefg::coupling {
 
 using Vec2 = Eigen::Vector2d;
 
-enum class ContactVelocityRule { consistent, thesis_linear };
-/// "consistent" | "thesis_linear"; throws std::invalid_argument naming the value otherwise.
+enum class ContactVelocityRule { polyline, consistent, thesis_linear };
+/// "polyline" | "consistent" | "thesis_linear"; throws std::invalid_argument naming the value
+/// otherwise.
 ContactVelocityRule contact_velocity_rule(const std::string& name);
 std::string to_string(ContactVelocityRule rule);
 
@@ -45,6 +56,8 @@ class EfgBoundary {
     int size() const { return int(reference_.size()); }
     const std::vector<Vec2>& reference() const { return reference_; }
     const efg::MlsApproximation& approximation() const { return *approximation_; }
+    /// phi at the point X_k, evaluated once.
+    const efg::ShapeValues& shape(int point) const { return shapes_[std::size_t(point)]; }
     bool points_are_nodes() const { return !nodes_.empty(); }
 
     /// x_k = X_k + u^h(X_k) for the nodal parameters U [m] (size 2N).

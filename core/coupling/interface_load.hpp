@@ -1,10 +1,11 @@
 // The disc forces on the EFG boundary as point loads (thesis eq. 6.42-6.45, DESIGN §5): a
 // DEM contact on the EFG wall pushes the disc with F (normal plus tangential part), so the
 // body takes the reaction -F at the contact's material point X_H (efg_wall.hpp's locate),
-// spread to the nodes as Phi(X_H)^T (-F). By partition of unity (sum_I phi_I = 1) the nodal
-// forces add up to -F: the pair's forces sum to zero to round-off (a test). The rolling
-// torque of a model with rolling resistance is not transmitted (the coupled cases have none;
-// a model with one is refused by the coupling).
+// spread to the nodes as Phi(X_H)^T (-F), or, under the polyline rule (efg_boundary.hpp), as
+// (1 - s) Phi(X_k)^T (-F) + s Phi(X_{k+1})^T (-F) (the same resultant and moment). By partition of
+// unity (sum_I phi_I = 1) the nodal forces add up to -F: the pair's forces sum to zero to round-off
+// (a test). The rolling torque of a model with rolling resistance is not transmitted (the coupled
+// cases have none; a model with one is refused by the coupling).
 #pragma once
 
 #include "coupling/efg_wall.hpp"
@@ -21,6 +22,12 @@ template <class Model> Vec2 force_on_particle(const dem::Contact<2, Model>& c) {
     Vec2 f = c.force.total * c.normal;
     if constexpr (Model::frictional) f += c.tangential.force;
     return f;
+}
+
+/// Adds phi_I F to node I for the shape values of one point.
+inline void add_load(const efg::ShapeValues& shape, const Vec2& force, Eigen::VectorXd& out) {
+    for (int a = 0; a < shape.size(); ++a)
+        out.segment<2>(2 * shape.nodes[std::size_t(a)]) += shape.phi[std::size_t(a)] * force;
 }
 
 /// The state a step's contacts were evaluated in: the particles' centres and the wall's shape
@@ -46,9 +53,17 @@ Vec2 add_interface_loads(const EfgBoundaryWall& wall, int wall_index,
         const Vec2 reaction = -force_on_particle(c);
         const BoundaryLocation at = EfgBoundaryWall::locate(
             c.point(state.centres[i], particles.radius[i]), c.feature, state.vertices);
-        efg::add_point_load(wall.boundary().approximation(),
-                            wall.boundary().material_point(at.segment, at.fraction),
-                            Vec2(weight * reaction), force_vector);
+        const EfgBoundary& b = wall.boundary();
+        if (wall.rule() == ContactVelocityRule::polyline) {
+            // (1 - s) of the reaction to X_k and s to X_{k+1}: the polyline's own point.
+            const double s = at.fraction;
+            add_load(b.shape(at.segment), Vec2((1.0 - s) * weight * reaction), force_vector);
+            if (s > 0.0)
+                add_load(b.shape(at.segment + 1), Vec2(s * weight * reaction), force_vector);
+        } else {
+            efg::add_point_load(b.approximation(), b.material_point(at.segment, at.fraction),
+                                Vec2(weight * reaction), force_vector);
+        }
         resultant += reaction;
     }
     return resultant;
