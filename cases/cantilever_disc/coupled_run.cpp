@@ -87,7 +87,8 @@ CantileverDiscMeasurement run(const CantileverDiscSetup& s, const Model& model) 
     np.gamma = s.newmark_gamma;
     np.beta = s.newmark_beta;
     np.time_step = s.efg_time_step;
-    efg::NewmarkIntegrator newmark(beam.mass, efg::SparseMatrix(), m.stiffness, np);
+    const efg::SparseMatrix no_damping; // undamped; the integrator keeps a pointer to it
+    efg::NewmarkIntegrator newmark(beam.mass, no_damping, m.stiffness, np);
 
     // The boundary and its wall.
     const std::vector<int> chain = boundary_chain(s.beam);
