@@ -26,7 +26,7 @@
 // lambda_max(Phi M^-1 Phi^T)), the contact spring between the disc and the body's point
 // inverse mass (interface_stability.hpp; the stress test coupling_stability measures the
 // actual limit: 1.09 of it frictionless and 1.00 with friction 0.5 for average
-// acceleration, 1.14 for the thesis's 1.5 / 0.8).
+// acceleration, 1.22 for the thesis's 1.5 / 0.8).
 //
 // Energy (tracked): the body's kinetic and strain energy, the work of the external (constant)
 // load and of the interface loads, each a trapezoid over the EFG step (exact for Newmark's
