@@ -120,6 +120,7 @@ BOOST_AUTO_TEST_CASE(
     *boost::unit_test::description("Newmark parameters out of range are rejected.")) {
     efg::SparseMatrix m(2, 2);
     m.setIdentity();
-    rejects([&] { efg::NewmarkIntegrator(m, {}, m, {0.5, 0.25, 0.0}); }, {"dt", "(0, inf)"});
-    rejects([&] { efg::NewmarkIntegrator(m, {}, m, {0.5, -0.1, 0.1}); }, {"newmark_beta"});
+    const efg::SparseMatrix none; // no damping (the integrator keeps a pointer: named)
+    rejects([&] { efg::NewmarkIntegrator(m, none, m, {0.5, 0.25, 0.0}); }, {"dt", "(0, inf)"});
+    rejects([&] { efg::NewmarkIntegrator(m, none, m, {0.5, -0.1, 0.1}); }, {"newmark_beta"});
 }

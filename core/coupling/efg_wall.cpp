@@ -33,22 +33,11 @@ double EfgBoundaryWall::set_state(const Eigen::VectorXd& parameters,
 
 void EfgBoundaryWall::touch(const Vec2& centre, double radius,
                             std::vector<dem::WallContact<2>>& out) const {
-    geometry::disc_polyline(
-        centre, radius, vertices_,
-        [&](const geometry::ContactGeometry<2>& g, geometry::PolylineFeature f) {
-            const bool vertex = f.kind == geometry::PolylineFeature::Kind::vertex;
-            out.push_back({g, 2 * f.index + (vertex ? 1 : 0)});
-        });
+    dem::touch_polyline(vertices_, centre, radius, out);
 }
 
 double EfgBoundaryWall::distance(const Vec2& centre) const {
-    double d2 = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k + 1 < vertices_.size(); ++k) {
-        const Vec2& a = vertices_[k];
-        const double s = geometry::closest_segment_parameter<2>(centre, a, vertices_[k + 1]);
-        d2 = std::min(d2, ((centre - a) - s * (vertices_[k + 1] - a)).squaredNorm());
-    }
-    return std::sqrt(d2);
+    return dem::polyline_distance(vertices_, centre);
 }
 
 double EfgBoundaryWall::extent_from(const Vec2& point) const {

@@ -12,7 +12,7 @@
 #pragma once
 
 #include "coupling/efg_boundary.hpp"
-#include "dem/walls/wall.hpp"
+#include "dem/walls/polyline.hpp"
 
 namespace demefg::coupling {
 

@@ -24,12 +24,6 @@ template <class Model> Vec2 force_on_particle(const dem::Contact<2, Model>& c) {
     return f;
 }
 
-/// Adds phi_I F to node I for the shape values of one point.
-inline void add_load(const efg::ShapeValues& shape, const Vec2& force, Eigen::VectorXd& out) {
-    for (int a = 0; a < shape.size(); ++a)
-        out.segment<2>(2 * shape.nodes[std::size_t(a)]) += shape.phi[std::size_t(a)] * force;
-}
-
 /// The state a step's contacts were evaluated in: the particles' centres and the wall's shape
 /// at the force level (the solver's step() drifts both after evaluating).
 struct ContactState {
@@ -57,9 +51,11 @@ Vec2 add_interface_loads(const EfgBoundaryWall& wall, int wall_index,
         if (wall.rule() == ContactVelocityRule::polyline) {
             // (1 - s) of the reaction to X_k and s to X_{k+1}: the polyline's own point.
             const double s = at.fraction;
-            add_load(b.shape(at.segment), Vec2((1.0 - s) * weight * reaction), force_vector);
+            efg::add_point_load(b.shape(at.segment), Vec2((1.0 - s) * weight * reaction),
+                                force_vector);
             if (s > 0.0)
-                add_load(b.shape(at.segment + 1), Vec2(s * weight * reaction), force_vector);
+                efg::add_point_load(b.shape(at.segment + 1), Vec2(s * weight * reaction),
+                                    force_vector);
         } else {
             efg::add_point_load(b.approximation(), b.material_point(at.segment, at.fraction),
                                 Vec2(weight * reaction), force_vector);

@@ -30,6 +30,13 @@ class NewmarkIntegrator {
     /// std::runtime_error if M or the effective matrix cannot be factored.
     NewmarkIntegrator(const SparseMatrix& mass, const SparseMatrix& damping,
                       const SparseMatrix& stiffness, NewmarkParameters parameters);
+    /// The integrator keeps pointers to M, C and K: a temporary would dangle.
+    NewmarkIntegrator(SparseMatrix&&, const SparseMatrix&, const SparseMatrix&,
+                      NewmarkParameters) = delete;
+    NewmarkIntegrator(const SparseMatrix&, SparseMatrix&&, const SparseMatrix&,
+                      NewmarkParameters) = delete;
+    NewmarkIntegrator(const SparseMatrix&, const SparseMatrix&, SparseMatrix&&,
+                      NewmarkParameters) = delete;
 
     /// Sets U_0 [m], V_0 [m/s] and A_0 from M A_0 = F_0 - C V_0 - K U_0 (t = 0).
     void initialise(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,

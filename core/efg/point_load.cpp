@@ -10,9 +10,13 @@ void add_point_load(const MlsApproximation& approximation, const Eigen::Vector2d
         throw std::invalid_argument(
             "efg point load: force vector size " + std::to_string(force_vector.size()) +
             " differs from 2N = " + std::to_string(2 * approximation.nodes().size()));
-    const ShapeValues s = approximation.evaluate(x0);
-    for (int a = 0; a < s.size(); ++a)
-        force_vector.segment<2>(2 * s.nodes[a]) += s.phi[a] * force;
+    add_point_load(approximation.evaluate(x0), force, force_vector);
+}
+
+void add_point_load(const ShapeValues& shape, const Eigen::Vector2d& force,
+                    Eigen::VectorXd& force_vector) {
+    for (int a = 0; a < shape.size(); ++a)
+        force_vector.segment<2>(2 * shape.nodes[a]) += shape.phi[a] * force;
 }
 
 Eigen::VectorXd point_load_vector(const MlsApproximation& approximation, const Eigen::Vector2d& x0,

@@ -15,6 +15,10 @@ namespace demefg::efg {
 void add_point_load(const MlsApproximation& approximation, const Eigen::Vector2d& x0,
                     const Eigen::Vector2d& force, Eigen::VectorXd& force_vector);
 
+/// Adds Phi^T F for shape values already evaluated at the load's point.
+void add_point_load(const ShapeValues& shape, const Eigen::Vector2d& force,
+                    Eigen::VectorXd& force_vector);
+
 /// Phi(x0)^T F as a new vector of size 2N [N].
 Eigen::VectorXd point_load_vector(const MlsApproximation& approximation, const Eigen::Vector2d& x0,
                                   const Eigen::Vector2d& force);

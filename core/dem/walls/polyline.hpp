@@ -9,6 +9,29 @@
 
 namespace demefg::dem {
 
+/// A disc's contacts with the open polyline `vertices` (feature 2k: segment k's interior,
+/// 2k + 1: vertex k), appended to `out`; and the distance from `centre` to the polyline [m].
+inline void touch_polyline(const std::vector<Vec<2>>& vertices, const Vec<2>& centre, double radius,
+                           std::vector<WallContact<2>>& out) {
+    geometry::disc_polyline(
+        centre, radius, vertices,
+        [&](const geometry::ContactGeometry<2>& g, geometry::PolylineFeature f) {
+            const int id =
+                2 * f.index + (f.kind == geometry::PolylineFeature::Kind::vertex ? 1 : 0);
+            out.push_back({g, id});
+        });
+}
+inline double polyline_distance(const std::vector<Vec<2>>& vertices, const Vec<2>& centre) {
+    double d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < vertices.size(); ++k) {
+        const Vec<2>& a = vertices[k];
+        const Vec<2> ab = vertices[k + 1] - a;
+        const double s = geometry::closest_segment_parameter<2>(centre, a, vertices[k + 1]);
+        d2 = std::min(d2, ((centre - a) - s * ab).squaredNorm());
+    }
+    return std::sqrt(d2);
+}
+
 /// The open polyline v_0 ... v_{n-1}, n >= 2, both faces solid to a disc. Features: segment
 /// k (its interior) is feature 2k, vertex k is feature 2k + 1.
 class PolylineWall final : public Wall<2> {
@@ -29,23 +52,10 @@ class PolylineWall final : public Wall<2> {
     }
     void touch(const Vec<2>& centre, double radius,
                std::vector<WallContact<2>>& out) const override {
-        geometry::disc_polyline(
-            centre, radius, vertices_,
-            [&](const geometry::ContactGeometry<2>& g, geometry::PolylineFeature f) {
-                const int id =
-                    2 * f.index + (f.kind == geometry::PolylineFeature::Kind::vertex ? 1 : 0);
-                out.push_back({g, id});
-            });
+        touch_polyline(vertices_, centre, radius, out);
     }
     double distance(const Vec<2>& centre) const override {
-        double d2 = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 0; k + 1 < vertices_.size(); ++k) {
-            const Vec<2>& a = vertices_[k];
-            const Vec<2> ab = vertices_[k + 1] - a;
-            const double s = geometry::closest_segment_parameter<2>(centre, a, vertices_[k + 1]);
-            d2 = std::min(d2, ((centre - a) - s * ab).squaredNorm());
-        }
-        return std::sqrt(d2);
+        return polyline_distance(vertices_, centre);
     }
     double extent_from(const Vec<2>& point) const override {
         return farthest_vertex_distance<2>(vertices_, point);
