@@ -19,7 +19,7 @@ demefg_case(asperity-clumps
 demefg_case(incline
   "sphere or disc on a plane with friction: rolls or slides down an incline, rolls to rest under rolling resistance (thesis §2.2, §4.2.3)")
 demefg_case(nine-disc
-  "Cundall & Strack's nine discs between rigid walls moving inward: force at contact C per cycle (thesis §6.4.2, Fig. 6-13)")
+  "Cundall & Strack's nine discs between walls moving inward, rigid or the left one an EFG plate (coupled EFG-DE): force at contact C per cycle (thesis §6.4.2, Fig. 6-13 to 6-18)")
 demefg_case(impact-benchmark
   "Chung & Ooi's (2011) benchmark impacts 1-8 for DEM codes: Hertz-Mindlin spheres on a plane and on each other, against the contact ODE and the rigid-body map")
 demefg_case(cantilever-disc
@@ -122,6 +122,9 @@ demefg_study(nine_disc.rigid_walls
   LABELS verification)
 demefg_study(nine_disc.perturbed
   "nine discs with radii +-5 % and friction: the end state against the contact spring network's equilibrium"
+  LABELS verification)
+demefg_study(nine_disc.deformable
+  "nine discs against the deformable EFG plate: the force at C converging to the rigid wall as E grows, Newmark parameters, disc 4's drift under penalty and Nitsche and the velocity rules, Table 6-2 (Fig. 6-13 to 6-18)"
   LABELS verification)
 
 # The coupled EFG-DE method (thesis §6.4.1, Fig. 6-8 to 6-11): cases/cantilever_disc/

@@ -134,3 +134,22 @@ BOOST_AUTO_TEST_CASE(
                    "newmark_beta");
     expect_refused("run cantilever-efg --set nitsche_factor=50", "enforcement=nitsche");
 }
+
+BOOST_AUTO_TEST_CASE(
+    the_nine_disc_plate_refuses_what_its_coupling_cannot_run,
+    *boost::unit_test::description(
+        "nine-disc with the EFG plate: average acceleration with the contact dashpot, an EFG "
+        "step above the coupled contact's estimate (E = 1e10 at the thesis's step), substeps "
+        "that do not divide the run, the perturbed layout, too few plate nodes: refused naming "
+        "the parameter.")) {
+    expect_refused("run nine-disc --set left_wall=efg_plate --set newmark=average", "newmark");
+    expect_refused("run nine-disc --set left_wall=efg_plate --set newmark=dissipative "
+                   "--set newmark_gamma=0.55",
+                   "newmark");
+    expect_refused("run nine-disc --set left_wall=efg_plate --set plate_youngs_modulus=1e10",
+                   "time_step x substeps");
+    expect_refused("run nine-disc --set left_wall=efg_plate --set substeps=7", "substeps");
+    expect_refused("run nine-disc --set left_wall=efg_plate --set layout=perturbed", "left_wall");
+    expect_refused("run nine-disc --set left_wall=efg_plate --set plate_nodes_x=1",
+                   "plate_nodes_x");
+}

@@ -10,3 +10,7 @@ demefg_add_test(coupling_unit SOURCES coupling_unit.cpp LABELS unit LIBS demefg_
 # The coupled scheme's stability limit against its estimate (stress).
 demefg_add_test(coupling_stability SOURCES coupling_stability.cpp LABELS stress
                 LIBS demefg_cases)
+# The nine-disc plate: Newmark without numerical damping grows with the contact dashpot, the
+# soft plate above the coupled contact's estimate (stress).
+demefg_add_test(nine_disc_plate_stability SOURCES nine_disc_plate_stability.cpp LABELS stress
+                LIBS demefg_cases)

@@ -153,6 +153,38 @@ BOOST_AUTO_TEST_CASE(
 }
 
 BOOST_AUTO_TEST_CASE(
+    disc_in_a_nearly_straight_concave_vertex_is_one_contact,
+    *boost::unit_test::description(
+        "a concave vertex turning by 1e-7 rad (a deformed boundary's nearly collinear points) is "
+        "one contact, the deeper segment's; a 90-degree valley is two (a disc in a corner).")) {
+    // The vertex (0, -1e-7 * 1): the polyline sags by 1e-7 m over 1 m on either side.
+    const std::vector<Vec<2>> sag = {{-1.0, 0.0}, {0.0, -1e-7}, {1.0, 0.0}};
+    const Vec<2> centre(1e-3, 0.099); // overlap about 1e-3 m with either segment
+    int n = 0;
+    PolylineFeature last;
+    ContactGeometry<2> kept;
+    disc_polyline(centre, 0.1, sag, [&](const auto& g, PolylineFeature f) {
+        ++n;
+        last = f;
+        kept = g;
+    });
+    const auto left = disc_segment(centre, 0.1, sag[0], sag[1]);
+    const auto right = disc_segment(centre, 0.1, sag[1], sag[2]);
+    BOOST_TEST(left.overlap > 0.0);
+    BOOST_TEST(right.overlap > 0.0);
+    BOOST_TEST(n == 1);
+    BOOST_TEST((last.kind == PolylineFeature::Kind::segment));
+    // The centre is right of the vertex: the right segment is nearer, its overlap larger.
+    BOOST_TEST(right.overlap > left.overlap);
+    BOOST_TEST(last.index == 1);
+    BOOST_TEST(kept.overlap == right.overlap);
+    const std::vector<Vec<2>> valley = {{-1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
+    int corner = 0;
+    disc_polyline(Vec<2>(0.0, 0.14), 0.1, valley, [&](const auto&, PolylineFeature) { ++corner; });
+    BOOST_TEST(corner == 2);
+}
+
+BOOST_AUTO_TEST_CASE(
     contact_history_persists_while_the_pair_stays_in_contact,
     *boost::unit_test::description(
         "a pair that stays in contact keeps its history slot and counts its steps; the pair list "

@@ -25,6 +25,23 @@
 //   each disc placed touching its left and upper neighbours (layout.cpp), the right and bottom
 //   walls touching the outermost disc, so the reference layout is force-free and loading
 //   engages the shear springs.
+// left_wall=efg_plate (thesis §6.4.2.1-4, Fig. 6-12 to 6-18, Table 6-2): the left wall is the
+//   EFG strip plate 50 x 300 x 1 (plate.hpp: plane stress, E = 2.1e14 by default, nu = 0.3,
+//   rho = 2000, undamped, u = 0 on its top and bottom by penalty alpha = 1e5 E or Nitsche,
+//   3 x 11 nodes), its right edge the EFG wall (core/coupling), stepped by the staggered
+//   scheme with `substeps` cycles per Newmark step. Readings: the plate's supports move with
+//   the left wall (plate_supports=moving: the thesis's Fig. 6-13 agrees with Cundall &
+//   Strack's four moving walls, which a plate held in place could not: with the left side
+//   fixed the force at C halves) and its displacement is relative to them (Table 6-2's fixed
+//   nodes read 1e-13, not the wall's travel); the translation is kinematic (no inertial load
+//   at the walls' start and stop). Newmark: the thesis's 1.5 / 0.8 by default; average
+//   acceleration is refused with the contact dashpot (it grows: the stress test
+//   nine_disc_plate_stability), allowed with damping=none or global. A step above the coupled
+//   contact's estimate (coupling/interface_stability.hpp) is refused: E = 1e10 at the thesis's
+//   step is. Outputs: force_C_*, disc4_vertical_max, ledger_drift, interface_stable_step,
+//   interface_inverse_mass; series force_C, disc 4's vertical displacement (Fig. 6-14), the
+//   plate's u_x at its 33 nodes at cycles 10, 40 and the last (Table 6-2, Fig. 6-18).
+//   Study nine_disc.deformable: against the rigid-wall run as E grows (order 1 in 1/E).
 // Oracles: square layout, the exact chain at every cycle (rows and columns are independent
 //   chains of 3 masses, 4 springs and dashpots between the moving walls; matrix exponential,
 //   oracles/nine_disc/chain_exact.hpp); any layout, the static equilibrium of the contact
@@ -40,6 +57,7 @@
 // Labels: verification (studies nine_disc.rigid_walls, nine_disc.perturbed).
 // Sample runs:
 //   demefg run nine-disc --set test=2
+//   demefg run nine-disc --set left_wall=efg_plate --set plate_youngs_modulus=2.1e12
 //   demefg run nine-disc --set layout=perturbed --set final_cycle=3000 --set seed=7
 //   demefg oracle nine-disc --set layout=perturbed --set final_cycle=3000
 // ============================================================================================
@@ -89,8 +107,105 @@ Parameters nine_disc_parameters() {
                    "beta [time] or alpha [1/time] (\"damping coefficient 0.1\")")
                 .when("damping", {"stiffness_proportional", "global"}),
             number("time_step", "time", 0.01525, positive(), "dt, one calculation cycle"),
+            choice("left_wall", {"rigid", "efg_plate"}, "rigid",
+                   "rigid: a plane; efg_plate: the deformable EFG plate of thesis §6.4.2 (square "
+                   "layout)"),
+            number("plate_youngs_modulus", "force/length^2", 2.1e14, closed(1e6, 1e17),
+                   "plate E (thesis 2.1e14, 2.1e13, 2.1e12, 1e10)")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_poisson_ratio", "-", 0.3, Range{-1.0, 0.5, false, false},
+                   "plate nu (plane stress)")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_density", "mass/length^3", 2000.0, positive(), "plate density")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_width", "length", 50.0, positive(), "plate width L1 (height: the box's)")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_thickness", "length", 1.0, positive(), "plate thickness D")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_nodes_x", "-", 3.0, Range{2.0, 16.0, true, true},
+                   "EFG nodes across the plate")
+                .when("left_wall", {"efg_plate"}),
+            number("plate_nodes_y", "-", 11.0, Range{2.0, 96.0, true, true},
+                   "EFG nodes along the plate")
+                .when("left_wall", {"efg_plate"}),
+            choice("plate_enforcement", {"penalty", "nitsche"}, "penalty",
+                   "u = 0 on the plate's top and bottom by penalty (thesis, alpha = 1e5 E) or "
+                   "Nitsche (beta = 100 E / h)")
+                .when("left_wall", {"efg_plate"}),
+            choice("plate_supports", {"moving", "fixed"}, "moving",
+                   "moving: the supports translate with the left wall (the plate rides along); "
+                   "fixed: they stay")
+                .when("left_wall", {"efg_plate"}),
+            choice("contact_velocity", {"polyline", "consistent", "thesis_linear"}, "polyline",
+                   "the plate's material velocity under a contact (coupling/efg_boundary.hpp)")
+                .when("left_wall", {"efg_plate"}),
+            choice("newmark", {"average", "thesis", "dissipative"}, "thesis",
+                   "average acceleration (gamma 1/2, beta 1/4), the thesis's 1.5 / 0.8, or "
+                   "gamma = newmark_gamma with beta = (gamma + 1/2)^2 / 4 (damps the unresolved "
+                   "modes, first order)")
+                .when("left_wall", {"efg_plate"}),
+            number("newmark_gamma", "-", 0.6, Range{0.5, 2.0, false, true},
+                   "dissipative: Newmark's gamma")
+                .when("newmark", {"dissipative"}),
+            number("substeps", "-", 1.0, Range{1.0, 150.0, true, true},
+                   "DEM cycles per EFG step (divides final_cycle)")
+                .when("left_wall", {"efg_plate"}),
         });
 }
+
+namespace {
+
+int whole(const Parameters& p, const std::string& name, const std::string& allowed) {
+    const double v = p.number(name);
+    if (v != std::floor(v)) p.reject(name, allowed);
+    return int(v);
+}
+
+/// The deformable variant's parameters (left_wall = efg_plate).
+void set_plate(const Parameters& p, NineDiscSetup& s) {
+    if (s.perturbed)
+        p.reject("left_wall", "rigid with layout=perturbed",
+                 "the plate's variant is the square "
+                 "lattice's (thesis Fig. 6-12)");
+    s.left_wall = NineDiscLeftWall::efg_plate;
+    NineDiscPlateSetup& ps = s.plate;
+    NineDiscPlateParameters& b = ps.plate;
+    b.youngs_modulus = p.number("plate_youngs_modulus");
+    b.poisson_ratio = p.number("plate_poisson_ratio");
+    b.density = p.number("plate_density");
+    b.width = p.number("plate_width");
+    b.thickness = p.number("plate_thickness");
+    b.nodes_x = whole(p, "plate_nodes_x", "whole numbers in [2, 16]");
+    b.nodes_y = whole(p, "plate_nodes_y", "whole numbers in [2, 96]");
+    b.enforcement = p.choice("plate_enforcement");
+    ps.supports_move = p.choice("plate_supports") == "moving";
+    ps.contact_velocity = p.choice("contact_velocity");
+    if (p.choice("newmark") == "thesis") {
+        ps.newmark_gamma = 1.5; // thesis beta1 = 1.5, beta2 = 1.6 (Table 6-1, eq. 6.60-6.62)
+        ps.newmark_beta = 0.8;
+    } else if (p.choice("newmark") == "dissipative") {
+        ps.newmark_gamma = p.number("newmark_gamma");
+        ps.newmark_beta = 0.25 * (ps.newmark_gamma + 0.5) * (ps.newmark_gamma + 0.5);
+    }
+    // Measured (stress test nine_disc_plate_stability): with the contact dashpot on, Newmark
+    // without numerical damping (gamma = 1/2) keeps the plate's unresolved modes (omega Dt >>
+    // 1, mapped to the Nyquist frequency), whose acceleration the dashpot reads through the
+    // wall's velocity V_n + (Dt/2) A_n and feeds back: the force at C grows (x 4 by cycle 150
+    // at E = 2.1e13); gamma = 0.55 still grows at E = 2.1e12; gamma >= 0.6 and the thesis's
+    // 1.5 do not (E = 2.1e12 to 1e16, 1200 cycles).
+    if (s.damping == NineDiscDamping::contact_stiffness_proportional && ps.newmark_gamma < 0.6)
+        p.reject("newmark",
+                 "thesis, or dissipative with newmark_gamma >= 0.6, with "
+                 "damping=stiffness_proportional",
+                 "with the contact dashpot, Newmark gamma = " + format_number(ps.newmark_gamma) +
+                     " lets the plate's unresolved modes grow (measured in the stress test "
+                     "nine_disc_plate_stability)");
+    ps.substeps = whole(p, "substeps", "whole numbers in [1, 150]");
+    if (s.block.final_cycle % ps.substeps != 0)
+        p.reject("substeps", "divisors of final_cycle = " + std::to_string(s.block.final_cycle));
+}
+
+} // namespace
 
 NineDiscSetup nine_disc_setup(const Parameters& p) {
     NineDiscSetup s;
@@ -148,6 +263,7 @@ NineDiscSetup nine_disc_setup(const Parameters& p) {
     if (!(b.time_step < limit))
         p.reject("time_step", "(0, " + format_number(limit) + ")",
                  "the undamped assembly's stability bound 2 sqrt(m/(8 k)), the smallest disc");
+    if (p.choice("left_wall") == "efg_plate") set_plate(p, s);
     const double travel = s.test.wall_speed * s.test.loading_cycles * b.time_step;
     if (!(travel <= 0.05 * r_min))
         throw UsageError("parameters wall_speed, loading_cycles and time_step give a wall travel " +
@@ -193,6 +309,58 @@ std::optional<double> network_force_c(const NineDiscMeasurement& m) {
     return std::nullopt;
 }
 
+Table disc4_table(const NineDiscMeasurement& m) {
+    Table t;
+    t.name = "nine_disc_disc4_vertical";
+    t.columns = {"cycle", "disc4_vertical_displacement"};
+    for (std::size_t n = 0; n < m.disc4_vertical.size(); ++n)
+        t.add_row({(long long)n, m.disc4_vertical[n]});
+    return t;
+}
+
+double largest_magnitude(const std::vector<double>& v) {
+    double worst = 0.0;
+    for (double x : v)
+        worst = std::max(worst, std::abs(x));
+    return worst;
+}
+
+/// The deformable variant's run (coupled EFG-DE).
+CaseResult plate_result(const NineDiscSetup& s) {
+    const NineDiscMeasurement m = run_nine_disc_coupled(s);
+    CaseResult r;
+    r.engine = "efg-de";
+    r.output("force_C_end_of_loading", m.force_c[std::size_t(s.test.loading_cycles)]);
+    r.output("force_C_final", m.force_c.back());
+    r.output("disc4_vertical_max", largest_magnitude(m.disc4_vertical));
+    r.output("max_tangential_ratio", m.max_tangential_ratio);
+    r.output("ledger_drift", m.ledger_drift);
+    r.output("interface_stable_step", m.interface_stable_step);
+    r.output("interface_inverse_mass", m.interface_inverse_mass);
+    r.wall_seconds = m.wall_seconds;
+    r.series.push_back(force_c_table(m));
+    r.series.push_back(disc4_table(m));
+    Table plate;
+    plate.name = "nine_disc_plate_displacement";
+    plate.columns = {"node"};
+    for (const auto& snap : m.plate_snapshots)
+        plate.columns.push_back("u_x_cycle_" + std::to_string(snap.cycle));
+    if (!m.plate_snapshots.empty())
+        for (std::size_t k = 0; k < m.plate_snapshots[0].displacement_x.size(); ++k) {
+            std::vector<Cell> row(m.plate_snapshots.size() + 1);
+            row[0] = (long long)(k + 1);
+            for (std::size_t j = 0; j < m.plate_snapshots.size(); ++j)
+                row[j + 1] = m.plate_snapshots[j].displacement_x[k];
+            plate.add_row(std::move(row));
+        }
+    r.series.push_back(plate);
+    r.series.push_back(contact_table(m));
+    r.notes.push_back("plate displacements relative to its supports, nodes numbered column by "
+                      "column from the left, each from the top (thesis Table 6-2's numbering, "
+                      "this project's reading)");
+    return r;
+}
+
 } // namespace
 
 CaseInfo nine_disc_case_info() {
@@ -200,6 +368,7 @@ CaseInfo nine_disc_case_info() {
     info.parameters = nine_disc_parameters;
     info.run = [](const Parameters& p, const RunOptions&) {
         const NineDiscSetup s = nine_disc_setup(p);
+        if (s.left_wall == NineDiscLeftWall::efg_plate) return plate_result(s);
         const NineDiscMeasurement m = run_nine_disc_dem(s);
         CaseResult r;
         r.engine = "dem";

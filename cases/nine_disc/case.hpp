@@ -1,9 +1,11 @@
-// Case `nine-disc`: Cundall & Strack's nine discs between four rigid walls moving inward
-// (thesis §6.4.2). See cases/nine_disc/case.cpp for the case card.
+// Case `nine-disc`: Cundall & Strack's nine discs between four rigid walls moving inward, or
+// with the left wall replaced by the deformable EFG plate (thesis §6.4.2). See
+// cases/nine_disc/case.cpp for the case card.
 #pragma once
 
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/parameters.hpp"
+#include "cases/nine_disc/plate.hpp"
 #include "oracles/nine_disc/cundall_strack_nine_disc.hpp"
 
 #include <Eigen/Core>
@@ -32,6 +34,21 @@ struct NineDiscLayout {
     std::vector<Eigen::Vector2d> right_comb, bottom_comb;
 };
 
+/// The left wall: the rigid plane, or the EFG plate of the deformable variant (plate.hpp).
+enum class NineDiscLeftWall { rigid, efg_plate };
+
+/// The deformable variant's plate and its coupling (coupled_run.cpp).
+struct NineDiscPlateSetup {
+    NineDiscPlateParameters plate;
+    /// moving: the plate's supports translate with the left wall (the plate rides along, U
+    /// relative to them); fixed: they stay where they are.
+    bool supports_move = true;
+    std::string contact_velocity = "polyline"; ///< coupling::ContactVelocityRule
+    double newmark_gamma = 0.5, newmark_beta = 0.25;
+    int substeps = 1; ///< DEM cycles per EFG step (divides final_cycle)
+    bool check_interface_stability = true;
+};
+
 struct NineDiscSetup {
     oracle::nine_disc::NineDiscParameters block; ///< radius, density, k_n, k_s, dt, damping, cycles
     oracle::nine_disc::NineDiscTest test = oracle::nine_disc::nine_disc_test_1;
@@ -41,6 +58,8 @@ struct NineDiscSetup {
     unsigned long long seed = 1;
     double friction = 0;   ///< between discs (the walls are frictionless)
     NineDiscLayout layout; ///< built from the above
+    NineDiscLeftWall left_wall = NineDiscLeftWall::rigid;
+    NineDiscPlateSetup plate; ///< left_wall = efg_plate
 };
 
 NineDiscSetup nine_disc_setup(const Parameters& params);
@@ -69,19 +88,34 @@ struct NineDiscContactForce {
     double normal_force = 0, tangential_force = 0;
 };
 
+/// The plate's x-displacement u^h_x at its nodes at one cycle (relative to its supports),
+/// in the thesis's node numbering (plate.hpp).
+struct PlateSnapshot {
+    int cycle = 0;
+    std::vector<double> displacement_x;
+};
+
 struct NineDiscMeasurement {
     std::vector<double> force_c; ///< normal force at contact C (discs 4-5) at cycles 0..final
+    std::vector<double> disc4_vertical;         ///< y of disc 4 minus its start, cycles 0..final
     std::vector<NineDiscContactForce> contacts; ///< at the final cycle (perturbed: all)
     double max_tangential_ratio = 0;            ///< max |F_t|/F_n at the final cycle
     long sliding_contact_cycles = 0;            ///< kernel: contact-cycles at the Coulomb cap
     int last_sliding_cycle = -1;                ///< kernel: the last cycle any slid (-1: none)
     std::optional<double> ledger_drift;         ///< kernel: |dE| / boundary work
     int zero_energy_modes = 0;                  ///< network oracle
+    // The deformable variant: the plate at cycles 10, 40 and the last (when reached), the
+    // coupled contact's stable-step estimate and its point inverse mass g.
+    std::vector<PlateSnapshot> plate_snapshots;
+    std::optional<double> interface_stable_step, interface_inverse_mass;
+    std::optional<double> interface_energy_error; ///< relative to the walls' work on the discs
     double wall_seconds = 0;
 };
 
-/// The kernel run (throws dem::InstabilityError on a blow-up).
+/// The kernel run (throws dem::InstabilityError on a blow-up); the deformable variant runs
+/// the coupled EFG-DE scheme (run_nine_disc_coupled).
 NineDiscMeasurement run_nine_disc_dem(const NineDiscSetup& setup);
+NineDiscMeasurement run_nine_disc_coupled(const NineDiscSetup& setup);
 
 /// max |F_t|/F_n over the compressive contacts (0 when none).
 double max_tangential_ratio(const std::vector<NineDiscContactForce>& contacts);

@@ -21,6 +21,8 @@ EfgBoundaryWall::EfgBoundaryWall(const EfgBoundary& boundary, ContactVelocityRul
 double EfgBoundaryWall::set_state(const Eigen::VectorXd& parameters,
                                   const Eigen::VectorXd& velocities) {
     boundary_->deformed_positions(parameters, scratch_);
+    for (auto& x : scratch_)
+        x += translation_;
     double jump = 0.0;
     if (vertices_.size() == scratch_.size())
         for (std::size_t k = 0; k < scratch_.size(); ++k)
@@ -46,7 +48,11 @@ double EfgBoundaryWall::extent_from(const Vec2& point) const {
 
 void EfgBoundaryWall::transform(const dem::Rotation<2>& rotation, const Vec2& centre,
                                 const Vec2& translation) {
+    if (!rotation.isIdentity(0.0))
+        throw std::logic_error("efg-boundary wall: a prescribed rotation is not supported (the "
+                               "body's displacement field does not turn with it)");
     dem::transform_vertices<2>(vertices_, rotation, centre, translation);
+    translation_ += translation;
 }
 
 BoundaryLocation EfgBoundaryWall::locate(const Vec2& x, int feature,
@@ -64,7 +70,8 @@ BoundaryLocation EfgBoundaryWall::locate(const Vec2& x, int feature,
 
 Vec2 EfgBoundaryWall::contact_velocity(const Vec2& x, int feature) const {
     const BoundaryLocation at = locate(x, feature);
-    return boundary_->contact_velocity(rule_, at.segment, at.fraction, parameter_velocity_);
+    return boundary_->contact_velocity(rule_, at.segment, at.fraction, parameter_velocity_) +
+           velocity;
 }
 
 double EfgBoundaryWall::deform(double dt) {

@@ -9,6 +9,12 @@
 // vertices move with the point velocities v_k of the last EFG state (deform), so the wall the
 // disc sees moves continuously, and its contact velocity is the rule's v_H at the contact's
 // material point (efg_boundary.hpp). SI units.
+//
+// A body carried by a prescribed rigid translation (a plate whose supports move with a
+// wall): the wall's `velocity` (dem::Wall) translates it, the vertices are
+// X_k + w + u^h(X_k) with w the translation so far, and the contact velocity is v_H + velocity.
+// U is then the displacement relative to the translated supports; the translation is
+// kinematic (its start and stop apply no inertial load to the body). Rotation is refused.
 #pragma once
 
 #include "coupling/efg_boundary.hpp"
@@ -42,13 +48,15 @@ class EfgBoundaryWall final : public dem::Wall<2> {
                std::vector<dem::WallContact<2>>& out) const override;
     double distance(const Vec2& centre) const override;
     double extent_from(const Vec2& point) const override;
-    /// Rigid motion of the deformed shape (a prescribed wall motion; the coupled cases give
-    /// none). The next set_state replaces it.
+    /// The prescribed translation (dem::Wall::advance): moves the vertices and adds to the
+    /// frame translation that set_state keeps. Throws std::logic_error for a rotation (the
+    /// body's displacement field would have to turn with it).
     void transform(const dem::Rotation<2>& rotation, const Vec2& centre,
                    const Vec2& translation) override;
     std::string kind() const override { return "efg-boundary"; }
 
-    /// v_H [m/s] of the material point under a contact at x on `feature`, by the wall's rule.
+    /// v_H [m/s] of the material point under a contact at x on `feature`, by the wall's rule,
+    /// plus the prescribed translation's velocity.
     Vec2 contact_velocity(const Vec2& x, int feature) const override;
     /// Moves every vertex by dt v_k; returns max |dt v_k| [m].
     double deform(double dt) override;
@@ -61,6 +69,8 @@ class EfgBoundaryWall final : public dem::Wall<2> {
     }
     static BoundaryLocation locate(const Vec2& x, int feature, const std::vector<Vec2>& vertices);
 
+    /// The prescribed translation w so far [m] (zero unless the wall has a velocity).
+    const Vec2& translation() const { return translation_; }
     const std::vector<Vec2>& vertices() const { return vertices_; }
     const std::vector<Vec2>& vertex_velocities() const { return vertex_velocity_; }
     const EfgBoundary& boundary() const { return *boundary_; }
@@ -71,6 +81,7 @@ class EfgBoundaryWall final : public dem::Wall<2> {
     ContactVelocityRule rule_;
     std::vector<Vec2> vertices_, vertex_velocity_, scratch_;
     Eigen::VectorXd parameter_velocity_;
+    Vec2 translation_ = Vec2::Zero();
 };
 
 } // namespace demefg::coupling

@@ -30,4 +30,21 @@ InterfaceStability interface_stability(const EfgBoundary& boundary, const efg::S
                                        double contact_stiffness, double disc_mass,
                                        double newmark_gamma);
 
+/// The same estimate at a given EFG step Dt_E, for a contact with a dashpot c [N s/m] >= 0 (the
+/// DEM's lagged dashpot) on a body with stiffness K: the body's point inverse mass is the
+/// Newmark step's, g_eff = lambda_max(Phi (M + beta Dt_E^2 K)^-1 Phi^T) (the response of one
+/// step to a load at X, u^h = beta Dt_E^2 g_eff F: g for a free mass, far less for a body whose
+/// stiffness answers within the step, omega_body Dt_E >> 1), and the limit is the damped
+/// central-difference one on the reduced mass mu = 1 / (1/m_disc + g_eff), scaled as above:
+///   Dt_E < sqrt(2 / gamma) / 2 (sqrt(c^2 + 4 k mu) - c) / k
+/// (dem::critical_time_step; 2 / omega_c without a dashpot). `stable_step` is this limit at
+/// the given Dt_E (g_eff depends on it); a step is accepted when Dt_E < stable_step. The stress
+/// test nine_disc_plate_stability measures the actual limit against it.
+InterfaceStability interface_stability_at_step(const EfgBoundary& boundary,
+                                               const efg::SparseMatrix& mass,
+                                               const efg::SparseMatrix& stiffness,
+                                               double contact_stiffness, double contact_damping,
+                                               double disc_mass, double newmark_gamma,
+                                               double newmark_beta, double efg_time_step);
+
 } // namespace demefg::coupling

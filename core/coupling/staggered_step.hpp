@@ -87,6 +87,12 @@ template <class Model> class StaggeredCoupling {
     /// One EFG step of m DEM substeps. Throws dem::InstabilityError when the body's state
     /// stops being finite (the DEM's own checks throw from the solver).
     void step() {
+        step([](long) {}, [](long) {});
+    }
+    /// The same with before(cycle) and after(cycle) around each DEM substep, cycle the
+    /// solver's step count before it (the level of its force evaluation): a case that
+    /// measures the discs at every cycle or changes the rigid walls' motion at one.
+    template <class Before, class After> void step(Before&& before, After&& after) {
         const Eigen::VectorXd previous_interface = interface_;
         const Eigen::VectorXd previous_u = newmark_.displacement();
         const double dt = newmark_.parameters().time_step, beta = newmark_.parameters().beta;
@@ -104,7 +110,10 @@ template <class Model> class StaggeredCoupling {
         for (int j = 0; j < substeps_; ++j) {
             if (j == 1) wall_.set_contact_velocity(step_velocity);
             if (j == substeps_ - 1) keep_state(); // the last substep's force level
+            const long cycle = solver_.step_count();
+            before(cycle);
             solver_.step();
+            after(cycle);
         }
         wall_parameters_ = previous_u + dt * step_velocity; // U~_{n+1}: the last force level
         interface_.setZero();

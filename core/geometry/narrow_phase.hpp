@@ -99,14 +99,29 @@ struct PolylineFeature {
 /// segment interior is one disc-segment contact; a vertex is one disc-point contact, emitted
 /// only when it is the closest point of every segment meeting there — so a disc at a convex
 /// vertex gets one contact, not two, and a vertex beside a touching interior is not counted
-/// again. Consecutive coincident vertices (zero-length segments) are one vertex. Calls
-/// emit(ContactGeometry<2>, PolylineFeature) for every feature with overlap > 0, in
-/// polyline order. Inputs in [m].
+/// again. At a concave vertex both segment interiors may touch: two contacts (a disc in a
+/// corner), unless their contact points lie within one overlap patch, |p_1 - p_2| <
+/// sqrt(2 r delta) with delta the larger overlap (the disc's half-chord at that depth): then
+/// the polyline is locally straight to the disc (a deformed boundary's nearly collinear
+/// points) and the deeper one is the contact — two would press the disc with twice a flat
+/// wall's force. Consecutive coincident vertices (zero-length segments) are one vertex. Calls
+/// emit(ContactGeometry<2>, PolylineFeature) for every feature with overlap > 0, in polyline
+/// order. Inputs in [m].
 template <class Emit>
 void disc_polyline(const Vec<2>& centre, double radius, const std::vector<Vec<2>>& vertices,
                    Emit&& emit) {
     const std::size_t n = vertices.size();
     if (n == 0) return;
+    // A segment contact waits for the next segment (it may merge with it); `pending_end` is
+    // the vertex its segment (or the last segment merged into it) ends at.
+    bool pending = false;
+    ContactGeometry<2> pending_geometry;
+    PolylineFeature pending_feature;
+    std::size_t pending_end = n;
+    auto flush = [&] {
+        if (pending) emit(pending_geometry, pending_feature);
+        pending = false;
+    };
     // Parameter of the closest point on the segment from vertex `from` to the next distinct
     // vertex `to`; vertex k is "closest" for its outgoing segment when s == 0 and for its
     // incoming one when s == 1.
@@ -122,16 +137,33 @@ void disc_polyline(const Vec<2>& centre, double radius, const std::vector<Vec<2>
         // Vertex prev: closest point of its incoming (prev_at_vertex) and outgoing (s == 0).
         if (prev_at_vertex && s == 0.0) {
             const auto g = disc_point(centre, radius, vertices[prev]);
+            flush();
             if (g.overlap > 0.0) emit(g, PolylineFeature{PolylineFeature::Kind::vertex, int(prev)});
         }
         if (s > 0.0 && s < 1.0) {
             const auto g = disc_segment(centre, radius, vertices[prev], vertices[k]);
-            if (g.overlap > 0.0)
-                emit(g, PolylineFeature{PolylineFeature::Kind::segment, int(prev)});
+            if (g.overlap > 0.0) {
+                const PolylineFeature f{PolylineFeature::Kind::segment, int(prev)};
+                if (pending && pending_end == prev &&
+                    (g.point - pending_geometry.point).squaredNorm() <
+                        2.0 * radius * std::max(g.overlap, pending_geometry.overlap)) {
+                    if (g.overlap > pending_geometry.overlap) {
+                        pending_geometry = g;
+                        pending_feature = f;
+                    }
+                } else {
+                    flush();
+                    pending = true;
+                    pending_geometry = g;
+                    pending_feature = f;
+                }
+                pending_end = k;
+            }
         }
         prev_at_vertex = s == 1.0;
         prev = k;
     }
+    flush();
     if (prev != n && prev_at_vertex) { // the last vertex (or the only one)
         const auto g = disc_point(centre, radius, vertices[prev]);
         if (g.overlap > 0.0) emit(g, PolylineFeature{PolylineFeature::Kind::vertex, int(prev)});

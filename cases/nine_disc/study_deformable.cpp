@@ -1,0 +1,246 @@
+// Study — the nine-disc test with the left wall replaced by the EFG plate (thesis §6.4.2,
+// Fig. 6-13 to 6-18, Table 6-2): the coupled EFG-DE run against the rigid-wall run of the
+// same scheme (itself checked against the exact chain by nine_disc.rigid_walls) as the
+// plate's E grows, the Newmark parameters, disc 4's vertical drift under penalty and Nitsche
+// supports and the contact-velocity rules, and the plate's boundary displacement beside the
+// thesis's Table 6-2.
+#include "cases/framework/study.hpp"
+#include "cases/nine_disc/case.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace demefg::cases {
+
+namespace nd = oracle::nine_disc;
+
+namespace {
+
+NineDiscSetup plate_setup(const nd::NineDiscTest& test, double youngs_modulus) {
+    NineDiscSetup s;
+    s.test = test;
+    s.friction = 0.5; // the case's default (no contact of the square lattice shears)
+    s.layout = square_nine_disc_layout(s.block.radius);
+    s.left_wall = NineDiscLeftWall::efg_plate;
+    s.plate.plate.youngs_modulus = youngs_modulus;
+    s.plate.newmark_gamma = 1.5; // the thesis's (Table 6-1): the case's default
+    s.plate.newmark_beta = 0.8;
+    return s;
+}
+
+/// max over cycles |a - b|.
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t n = 0; n < std::min(a.size(), b.size()); ++n)
+        d = std::max(d, std::abs(a[n] - b[n]));
+    return d;
+}
+
+double largest_magnitude(const std::vector<double>& v) {
+    double d = 0.0;
+    for (double x : v)
+        d = std::max(d, std::abs(x));
+    return d;
+}
+
+/// Thesis Table 6-2 (E = 2.1e14; the thesis does not say which test): u_x at nodes 1, 11,
+/// 12, 22, 23, 24, 25, 31, 32, 33 at cycles 10 and 150.
+struct ThesisNode {
+    int node;
+    double cycle_10, cycle_150;
+};
+constexpr std::array<ThesisNode, 10> thesis_table_6_2 = {{{1, -5.426e-13, -3.905e-11},
+                                                          {11, -5.426e-13, -3.905e-11},
+                                                          {12, -2.522e-13, -1.825e-11},
+                                                          {22, -2.522e-13, -1.825e-11},
+                                                          {23, -5.099e-13, -3.715e-11},
+                                                          {24, -6.561e-07, -4.625e-05},
+                                                          {25, -1.686e-06, -1.197e-04},
+                                                          {31, -1.686e-06, -1.197e-04},
+                                                          {32, -6.561e-07, -4.625e-05},
+                                                          {33, -5.098e-13, -3.715e-11}}};
+
+} // namespace
+
+Study nine_disc_deformable(const StudyOptions&) {
+    Study s;
+    s.title = "Nine discs against the deformable EFG plate (thesis §6.4.2, Fig. 6-13 to 6-18)";
+    s.question =
+        "Does the coupled EFG-DE run converge to the rigid-wall nine-disc test as the plate "
+        "stiffens, and at what rate? Which Newmark parameters does the coupled contact need? "
+        "Does disc 4 drift vertically, and is the penalty method or the contact-velocity rule "
+        "the cause (thesis Fig. 6-14)?";
+    s.oracle =
+        "The rigid-wall run of the same DEM scheme (nine_disc.rigid_walls checks it against the "
+        "exact chain, oracles/nine_disc/chain_exact.hpp, to 1e-9 of F_eq under its own scheme): "
+        "as E -> infinity the plate is the rigid left wall, so |F_C(E) - F_C(rigid)| is the "
+        "plate's compliance, O(1/E). By the lattice's symmetry about its middle row (the plate's "
+        "supports are symmetric) disc 4 has no vertical force: its drift is 0 up to round-off.";
+    s.acceptance =
+        "Thesis Newmark (1.5 / 0.8): at E = 2.1e14 the force at C within 1e-3 of F_eq of the "
+        "rigid run at every cycle (the plate's compliance: its edge moves ~1e-5 against overlaps "
+        "~0.07); over E = 2.1e12, 2.1e13, 2.1e14 the largest difference falls with the observed "
+        "order 1 in 1/E (band 0.8-1.2: the plate is linear and its static compliance is 1/E; "
+        "the dynamic part is the same order). Disc 4's largest vertical displacement below 1e-9 r "
+        "for every support enforcement and contact-velocity rule (round-off of sums of forces "
+        "1e7 over masses 7.9e6; the thesis terminates at 1e-5).";
+    const nd::NineDiscParameters p;
+    const double f_eq = nd::nine_disc_equilibrium_force(p, nd::nine_disc_test_1);
+
+    // 1. E sweep, both tests, thesis Newmark.
+    Table sweep;
+    sweep.name = "nine_disc_plate_youngs_modulus";
+    sweep.columns = {"test",           "youngs_modulus", "F_C(end of loading)",
+                     "F_C(150)",       "rigid F_C(150)", "max |F_C - rigid| / F_eq",
+                     "disc4 max |dy|", "ledger_drift",   "wall_s"};
+    Table history;
+    history.name = "nine_disc_plate_force_C";
+    history.columns = {"series", "cycle", "force_C"};
+    std::ostringstream notes;
+    for (const nd::NineDiscTest& test : {nd::nine_disc_test_1, nd::nine_disc_test_2}) {
+        NineDiscSetup rigid = plate_setup(test, 1.0);
+        rigid.left_wall = NineDiscLeftWall::rigid;
+        const NineDiscMeasurement r = run_nine_disc_dem(rigid);
+        for (std::size_t n = 0; n < r.force_c.size(); ++n)
+            history.add_row({std::string(test.name) + " rigid", (long long)n, r.force_c[n]});
+        std::vector<double> moduli, differences;
+        for (double E : {2.1e12, 2.1e13, 2.1e14}) {
+            const NineDiscMeasurement m = run_nine_disc_coupled(plate_setup(test, E));
+            const double d = largest_difference(m.force_c, r.force_c);
+            moduli.push_back(E);
+            differences.push_back(d);
+            sweep.add_row({std::string(test.name), E, m.force_c[std::size_t(test.loading_cycles)],
+                           m.force_c.back(), r.force_c.back(), d / f_eq,
+                           largest_magnitude(m.disc4_vertical), *m.ledger_drift, m.wall_seconds});
+            for (std::size_t n = 0; n < m.force_c.size(); ++n)
+                history.add_row(
+                    {std::string(test.name) + " E = " + fmt(E), (long long)n, m.force_c[n]});
+            if (E == 2.1e14)
+                s.check(std::string(test.name) + ", E = 2.1e14: the force at C within 1e-3 of "
+                                                 "F_eq of the rigid-wall run at every cycle",
+                        d <= 1e-3 * f_eq, fmt(d / f_eq) + " of F_eq");
+        }
+        std::vector<double> compliance;
+        for (double E : moduli)
+            compliance.push_back(1.0 / E);
+        const double order = observed_order(compliance, differences);
+        s.check(std::string(test.name) +
+                    ": |F_C - rigid| falls as 1/E (observed order in 1/E within 0.8-1.2)",
+                order >= 0.8 && order <= 1.2, "order " + fmt(order));
+        notes << test.name << ": max |F_C - rigid| / F_eq " << fmt(differences[0] / f_eq) << ", "
+              << fmt(differences[1] / f_eq) << ", " << fmt(differences[2] / f_eq)
+              << " at E = 2.1e12, 2.1e13, 2.1e14 (order " << fmt(order) << " in 1/E). ";
+    }
+    // E = 1e10 at the thesis's step: refused by the coupled contact's estimate.
+    {
+        NineDiscSetup soft = plate_setup(nd::nine_disc_test_1, 1e10);
+        soft.plate.check_interface_stability = false;
+        soft.block.final_cycle = 1;
+        const NineDiscMeasurement m = run_nine_disc_coupled(soft);
+        notes << "E = 1e10 (Fig. 6-16's softest plate) is refused at the thesis's step: the "
+                 "coupled contact's estimate with the dashpot c = 0.1 k is "
+              << fmt(*m.interface_stable_step) << " < dt = " << fmt(p.time_step)
+              << " (the plate's point inverse mass in one Newmark step g = "
+              << fmt(*m.interface_inverse_mass) << "; stress test nine_disc_plate_stability). ";
+    }
+
+    // 2. Newmark parameters at E = 2.1e14, Test 1, to cycle 1200.
+    Table newmark;
+    newmark.name = "nine_disc_plate_newmark";
+    newmark.columns = {"newmark",        "gamma", "beta", "F_C(1200)", "max |F_C - rigid| / F_eq",
+                       "disc4 max |dy|", "wall_s"};
+    {
+        NineDiscSetup rigid = plate_setup(nd::nine_disc_test_1, 1.0);
+        rigid.left_wall = NineDiscLeftWall::rigid;
+        rigid.block.final_cycle = 1200;
+        const NineDiscMeasurement r = run_nine_disc_dem(rigid);
+        struct Variant {
+            const char* name;
+            double gamma, beta;
+        };
+        for (const Variant v : {Variant{"thesis", 1.5, 0.8}, Variant{"dissipative", 0.6, 0.3025},
+                                Variant{"average (refused by the case)", 0.5, 0.25}}) {
+            NineDiscSetup c = plate_setup(nd::nine_disc_test_1, 2.1e14);
+            c.block.final_cycle = 1200;
+            c.plate.newmark_gamma = v.gamma;
+            c.plate.newmark_beta = v.beta;
+            const NineDiscMeasurement m = run_nine_disc_coupled(c);
+            const double d = largest_difference(m.force_c, r.force_c);
+            newmark.add_row({std::string(v.name), v.gamma, v.beta, m.force_c.back(), d / f_eq,
+                             largest_magnitude(m.disc4_vertical), m.wall_seconds});
+            notes << "Newmark " << v.name << ": max |F_C - rigid| " << fmt(d / f_eq)
+                  << " of F_eq over 1200 cycles; ";
+        }
+    }
+
+    // 3. Disc 4's vertical drift: supports by penalty or Nitsche, three velocity rules.
+    Table drift;
+    drift.name = "nine_disc_plate_disc4_drift";
+    drift.columns = {"enforcement", "contact_velocity", "disc4 max |dy|", "disc4 dy(150)",
+                     "F_C(150)"};
+    double worst_drift = 0.0;
+    for (const char* enforcement : {"penalty", "nitsche"})
+        for (const char* rule : {"polyline", "consistent", "thesis_linear"}) {
+            NineDiscSetup c = plate_setup(nd::nine_disc_test_1, 2.1e14);
+            c.plate.plate.enforcement = enforcement;
+            c.plate.contact_velocity = rule;
+            const NineDiscMeasurement m = run_nine_disc_coupled(c);
+            const double dy = largest_magnitude(m.disc4_vertical);
+            worst_drift = std::max(worst_drift, dy);
+            drift.add_row({std::string(enforcement), std::string(rule), dy, m.disc4_vertical.back(),
+                           m.force_c.back()});
+        }
+    s.check("disc 4's largest vertical displacement below 1e-9 r for penalty and Nitsche "
+            "supports and every contact-velocity rule",
+            worst_drift <= 1e-9 * p.radius, fmt(worst_drift));
+
+    // 4. The plate's boundary displacement beside thesis Table 6-2 (E = 2.1e14, Test 1).
+    Table plate;
+    plate.name = "nine_disc_plate_table_6_2";
+    plate.columns = {"node", "u_x(10)", "thesis u_x(10)", "u_x(40)", "u_x(150)", "thesis u_x(150)"};
+    {
+        const NineDiscMeasurement m =
+            run_nine_disc_coupled(plate_setup(nd::nine_disc_test_1, 2.1e14));
+        for (const ThesisNode& t : thesis_table_6_2) {
+            const std::size_t k = std::size_t(t.node - 1);
+            plate.add_row({(long long)t.node, m.plate_snapshots[0].displacement_x[k], t.cycle_10,
+                           m.plate_snapshots[1].displacement_x[k],
+                           m.plate_snapshots[2].displacement_x[k], t.cycle_150});
+        }
+        const double u10 = m.plate_snapshots[0].displacement_x[24]; // node 25
+        const double u150 = m.plate_snapshots[2].displacement_x[24];
+        const double f10 = m.force_c[10], f150 = m.force_c.back();
+        notes << "Table 6-2: node 25 moves " << fmt(u10) << " at cycle 10 and " << fmt(u150)
+              << " at cycle 150 (ratio " << fmt(u150 / u10) << ", the force at C's ratio "
+              << fmt(f150 / f10) << ": the plate answers its load elastically); the thesis's "
+              << "-1.686e-6 and -1.197e-4 grow 71-fold while the forces settle, which no elastic "
+                 "plate under them does; its fixed nodes (1e-13 to 1e-11) and ours ("
+              << fmt(m.plate_snapshots[2].displacement_x[0])
+              << " at node 1) are both the penalty's residual. ";
+    }
+
+    s.tables = {sweep, newmark, drift, plate, history};
+    Figure f;
+    f.name = "nine_disc_plate_force_C";
+    f.title = "Nine discs against the EFG plate: force at C (Fig. 6-13, 6-16), Test 1";
+    f.xlabel = "cycle";
+    f.ylabel = "force at C";
+    for (const char* series :
+         {"Test 1 rigid", "Test 1 E = 2.1e+12", "Test 1 E = 2.1e+13", "Test 1 E = 2.1e+14"})
+        f.curves.push_back({history.name, "cycle", "force_C", series, "lines", "series", series});
+    s.figures.push_back(f);
+    s.discussion =
+        notes.str() +
+        "Disc 4 does not drift: with symmetric supports (penalty or Nitsche) and any of the three "
+        "velocity rules its vertical displacement stays at round-off, so neither the penalty "
+        "method's approximate supports nor eq. 6.40 causes the thesis's Fig. 6-14 drift. What "
+        "does make the run asymmetric and growing is average acceleration (gamma = 1/2) with the "
+        "contact dashpot: the plate's unresolved modes keep their amplitude and the dashpot "
+        "reads their acceleration; the thesis's gamma = 1.5 (and gamma = 0.6) damp them.";
+    return s;
+}
+
+} // namespace demefg::cases
