@@ -7,6 +7,10 @@
 #include "cases/framework/study.hpp"
 #include "cases/nine_disc/case.hpp"
 
+#include "efg/field.hpp"
+#include "efg/point_load.hpp"
+#include "efg/static_solver.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -86,7 +90,10 @@ Study nine_disc_deformable(const StudyOptions&) {
         "order 1 in 1/E (band 0.8-1.2: the plate is linear and its static compliance is 1/E; "
         "the dynamic part is the same order). Disc 4's largest vertical displacement below 1e-9 r "
         "for every support enforcement and contact-velocity rule (round-off of sums of forces "
-        "1e7 over masses 7.9e6; the thesis terminates at 1e-5).";
+        "1e7 over masses 7.9e6; the thesis terminates at 1e-5). The end state on 3 x 11 within "
+        "1e-3 of the static plate under the final forces (the plate's residual motion); the "
+        "static plate's successive grids converge (order 2 expected: linear MLS basis, the "
+        "point loads 50 away from the sampled point).";
     const nd::NineDiscParameters p;
     const double f_eq = nd::nine_disc_equilibrium_force(p, nd::nine_disc_test_1);
 
@@ -98,14 +105,14 @@ Study nine_disc_deformable(const StudyOptions&) {
                      "disc4 max |dy|", "ledger_drift",   "wall_s"};
     Table history;
     history.name = "nine_disc_plate_force_C";
-    history.columns = {"series", "cycle", "force_C"};
+    history.columns = {"series", "cycle", "force_C", "|F_C - rigid| / F_eq"};
     std::ostringstream notes;
     for (const nd::NineDiscTest& test : {nd::nine_disc_test_1, nd::nine_disc_test_2}) {
         NineDiscSetup rigid = plate_setup(test, 1.0);
         rigid.left_wall = NineDiscLeftWall::rigid;
         const NineDiscMeasurement r = run_nine_disc_dem(rigid);
         for (std::size_t n = 0; n < r.force_c.size(); ++n)
-            history.add_row({std::string(test.name) + " rigid", (long long)n, r.force_c[n]});
+            history.add_row({std::string(test.name) + " rigid", (long long)n, r.force_c[n], 0.0});
         std::vector<double> moduli, differences;
         for (double E : {2.1e12, 2.1e13, 2.1e14}) {
             const NineDiscMeasurement m = run_nine_disc_coupled(plate_setup(test, E));
@@ -116,8 +123,8 @@ Study nine_disc_deformable(const StudyOptions&) {
                            m.force_c.back(), r.force_c.back(), d / f_eq,
                            largest_magnitude(m.disc4_vertical), *m.ledger_drift, m.wall_seconds});
             for (std::size_t n = 0; n < m.force_c.size(); ++n)
-                history.add_row(
-                    {std::string(test.name) + " E = " + fmt(E), (long long)n, m.force_c[n]});
+                history.add_row({std::string(test.name) + " E = " + fmt(E), (long long)n,
+                                 m.force_c[n], std::abs(m.force_c[n] - r.force_c[n]) / f_eq});
             if (E == 2.1e14)
                 s.check(std::string(test.name) + ", E = 2.1e14: the force at C within 1e-3 of "
                                                  "F_eq of the rigid-wall run at every cycle",
@@ -222,7 +229,155 @@ Study nine_disc_deformable(const StudyOptions&) {
               << " at node 1) are both the penalty's residual. ";
     }
 
-    s.tables = {sweep, newmark, drift, plate, history};
+    // 5. The static end state: the plate under the discs' final forces (Test 1, E = 2.1e14),
+    //    solved on the thesis's grid and on refined ones, against the dynamic run's end state.
+    Table statics;
+    double coarse_ratio = 0.0; // u_x(-50, 150) on 3 x 11 over 17 x 81
+    statics.name = "nine_disc_plate_static";
+    statics.columns = {
+        "nodes_x", "nodes_y", "u_x(-50, 150)", "u_x(0, 100)", "difference to the next grid",
+        "wall_s"};
+    {
+        // The consistent rule loads the plate at X_H by Phi(X_H)^T F, as the static solve does
+        // (the polyline rule splits a segment's load between its points).
+        NineDiscSetup c = plate_setup(nd::nine_disc_test_1, 2.1e14);
+        c.plate.contact_velocity = "consistent";
+        const NineDiscMeasurement m = run_nine_disc_coupled(c);
+        const NineDiscLayout& l = c.layout;
+        // The discs' forces on the plate: along -x at the heights of discs 1, 4, 7, where
+        // their (frictionless) contacts touch its right edge.
+        std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> loads;
+        for (const auto& k : m.contacts)
+            if (k.wall && k.partner == 0)
+                loads.push_back({Eigen::Vector2d(l.left, l.centre[std::size_t(k.disc)].y()),
+                                 k.normal_force * k.normal});
+        // u_x [length] of the static plate on an nx x ny grid at the points `at` (the plate
+        // numbering's nodes when `at` is empty).
+        auto solve = [&](int nx, int ny, std::vector<Eigen::Vector2d> at) {
+            NineDiscPlateParameters q = c.plate.plate;
+            q.nodes_x = nx;
+            q.nodes_y = ny;
+            const NineDiscPlate body(q, l.left, l.bottom, l.top);
+            Eigen::VectorXd f = Eigen::VectorXd::Zero(body.stiffness.rows());
+            for (const auto& [x, force] : loads)
+                f += efg::point_load_vector(body.mls, x, force);
+            const Eigen::VectorXd u =
+                efg::StaticSolver(body.stiffness, "nine-disc plate: K + K^alpha").solve(f);
+            if (at.empty())
+                for (int k = 1; k <= nx * ny; ++k)
+                    at.push_back(body.nodes.position(body.node_of_thesis_number(k)));
+            std::vector<double> out;
+            for (const auto& x : at)
+                out.push_back(efg::displacement_at(body.mls, u, x).x());
+            return out;
+        };
+        // On the thesis's grid: the static solution against the run's end state, node by node.
+        {
+            const std::vector<double> u = solve(3, 11, {});
+            double worst = 0.0, scale = 0.0;
+            for (std::size_t k = 0; k < u.size(); ++k) {
+                worst =
+                    std::max(worst, std::abs(u[k] - m.plate_snapshots.back().displacement_x[k]));
+                scale = std::max(scale, std::abs(u[k]));
+            }
+            s.check("the run's end state (cycle 150) is the plate's static solution under the "
+                    "discs' final forces, within 1e-3 of its largest displacement (the thesis "
+                    "Newmark has damped the plate's motion; the forces have settled)",
+                    worst <= 1e-3 * scale, fmt(worst / scale) + " of " + fmt(scale));
+            notes << "End state against the static plate on 3 x 11: " << fmt(worst / scale)
+                  << " of the largest displacement. ";
+        }
+        std::vector<double> spacing, difference;
+        std::vector<std::array<double, 2>> values;
+        const std::vector<std::array<int, 2>> grids = {{3, 11}, {5, 21}, {9, 41}, {17, 81}};
+        for (const auto& g : grids) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const std::vector<double> u =
+                solve(g[0], g[1], {{l.left - c.plate.plate.width, 150.0}, {l.left, 100.0}});
+            values.push_back({u[0], u[1]});
+            statics.add_row({(long long)g[0], (long long)g[1], values.back()[0], values.back()[1],
+                             0.0, seconds_since(t0)});
+        }
+        for (std::size_t k = 0; k + 1 < values.size(); ++k) {
+            const double d = std::abs(values[k][0] - values[k + 1][0]);
+            statics.rows[k][4] = d;
+            spacing.push_back(25.0 / double(1 << k)); // x spacing of the coarser grid
+            difference.push_back(d);
+        }
+        // Successive differences of u_x at the free edge's middle: the MLS's linear basis gives
+        // O(h^2) for a smooth solution; the point loads are 50 away. Reported as a sweep.
+        ConvergenceSeries series;
+        series.label = "plate u_x(-50, 150) under the final disc forces, successive grids";
+        series.refinement = spacing;
+        series.error = difference;
+        series.expected_order = 2.0;
+        s.convergence(series);
+        const double reference = values.back()[0];
+        coarse_ratio = values[0][0] / reference;
+        notes << "Static plate under the final forces: u_x at the free edge's middle "
+              << fmt(values[0][0]) << " on 3 x 11, " << fmt(reference) << " on 17 x 81 (3 x 11 "
+              << fmt(std::abs(values[0][0] - reference) / std::abs(reference))
+              << " off; observed order " << fmt(observed_order(spacing, difference)) << "). ";
+    }
+
+    // 6. The plate's grid in the coupled run (E = 2.1e12, Test 1, where the plate matters most
+    //    among the thesis's stiff plates): the plate's share F_C(rigid) - F_C at cycle 150.
+    Table grids;
+    grids.name = "nine_disc_plate_grids";
+    grids.columns = {
+        "nodes_x", "nodes_y", "F_C(150)", "F_C(rigid) - F_C(150)", "share / finest share",
+        "wall_s"};
+    {
+        NineDiscSetup rigid = plate_setup(nd::nine_disc_test_1, 1.0);
+        rigid.left_wall = NineDiscLeftWall::rigid;
+        const double f_rigid = run_nine_disc_dem(rigid).force_c.back();
+        std::vector<std::array<double, 4>> rows;
+        for (const auto& g : std::vector<std::array<int, 2>>{{3, 11}, {5, 21}, {9, 41}}) {
+            NineDiscSetup c = plate_setup(nd::nine_disc_test_1, 2.1e12);
+            c.plate.plate.nodes_x = g[0];
+            c.plate.plate.nodes_y = g[1];
+            const NineDiscMeasurement m = run_nine_disc_coupled(c);
+            rows.push_back({double(g[0]), double(g[1]), m.force_c.back(), m.wall_seconds});
+        }
+        const double finest = f_rigid - rows.back()[2];
+        for (const auto& r : rows)
+            grids.add_row({(long long)r[0], (long long)r[1], r[2], f_rigid - r[2],
+                           (f_rigid - r[2]) / finest, r[3]});
+        notes << "The thesis's 3 x 11 plate is too stiff: under the final forces its free edge "
+                 "moves "
+              << fmt(coarse_ratio)
+              << " of the converged plate's, and in the coupled run at E = 2.1e12 its share of "
+                 "F_C(150) is "
+              << fmt((f_rigid - rows.front()[2]) / finest) << " of the 9 x 41 plate's. ";
+    }
+
+    // 7. Fig. 6-17/6-18: the loaded edge at cycle 40 on the thesis's softer plate E = 1e12.
+    Table edge;
+    edge.name = "nine_disc_plate_edge_cycle_40";
+    edge.columns = {"node", "y", "u_x(40)"};
+    {
+        const NineDiscSetup c = plate_setup(nd::nine_disc_test_1, 1e12);
+        const NineDiscMeasurement m = run_nine_disc_coupled(c);
+        const PlateSnapshot& at40 = m.plate_snapshots[1];
+        const int ny = c.plate.plate.nodes_y, first = 2 * ny; // column 3: nodes 23..33
+        std::vector<double> u;
+        for (int j = 0; j < ny; ++j) {
+            const double y = c.layout.top - j * (c.layout.top - c.layout.bottom) / (ny - 1);
+            u.push_back(at40.displacement_x[std::size_t(first + j)]);
+            edge.add_row({(long long)(first + j + 1), y, u.back()});
+        }
+        bool rises = true; // |u_x| grows from each fixed end to the middle
+        for (int j = 0; j < ny / 2; ++j)
+            rises = rises && std::abs(u[std::size_t(j + 1)]) > std::abs(u[std::size_t(j)]) &&
+                    std::abs(u[std::size_t(ny - 2 - j)]) > std::abs(u[std::size_t(ny - 1 - j)]);
+        s.check("E = 1e12, cycle 40: the loaded edge's displacement grows from the fixed ends "
+                "to the middle (thesis Fig. 6-18: 'the central nodes displace significantly "
+                "larger')",
+                rises && m.plate_snapshots[1].cycle == 40,
+                "node 28 " + fmt(u[std::size_t(ny / 2)]) + ", node 24 " + fmt(u[1]));
+    }
+
+    s.tables = {sweep, newmark, drift, plate, statics, grids, edge, history};
     Figure f;
     f.name = "nine_disc_plate_force_C";
     f.title = "Nine discs against the EFG plate: force at C (Fig. 6-13, 6-16), Test 1";
@@ -232,6 +387,23 @@ Study nine_disc_deformable(const StudyOptions&) {
          {"Test 1 rigid", "Test 1 E = 2.1e+12", "Test 1 E = 2.1e+13", "Test 1 E = 2.1e+14"})
         f.curves.push_back({history.name, "cycle", "force_C", series, "lines", "series", series});
     s.figures.push_back(f);
+    Figure diff;
+    diff.name = "nine_disc_plate_force_C_difference";
+    diff.title = "The plate's effect on the force at C: |F_C - rigid| / F_eq, Test 1";
+    diff.xlabel = "cycle";
+    diff.ylabel = "|F_C - rigid| / F_eq";
+    diff.log_y = true;
+    for (const char* series : {"Test 1 E = 2.1e+12", "Test 1 E = 2.1e+13", "Test 1 E = 2.1e+14"})
+        diff.curves.push_back(
+            {history.name, "cycle", "|F_C - rigid| / F_eq", series, "lines", "series", series});
+    s.figures.push_back(diff);
+    Figure g;
+    g.name = "nine_disc_plate_edge_cycle_40";
+    g.title = "The plate's loaded edge at cycle 40, E = 1e12 (Fig. 6-18)";
+    g.xlabel = "y";
+    g.ylabel = "u_x";
+    g.curves.push_back({edge.name, "y", "u_x(40)", "EFG plate 3 x 11", "linespoints", "", ""});
+    s.figures.push_back(g);
     s.discussion =
         notes.str() +
         "Disc 4 does not drift: with symmetric supports (penalty or Nitsche) and any of the three "
