@@ -274,6 +274,38 @@ Study cantilever_disc_thesis(const StudyOptions&) {
     s.convergence(series);
     s.tables.push_back(sweep);
 
+    // 4b. Substeps at the EFG step 1e-4 s: the DEM's step shrinks, the body's does not. The
+    // difference to the finest EFG step's mean deflection against the cost (work-precision).
+    Table substeps;
+    substeps.name = "cantilever_disc_substeps";
+    substeps.columns = {"substeps", "mean_tip_deflection_0.098_0.1s", "difference_to_finest",
+                        "energy_drift", "wall_s"};
+    double spread = 0.0, one = 0.0;
+    for (int m : {1, 2, 5, 10, 20, 50}) {
+        CantileverDiscSetup c = base;
+        c.efg_time_step = 1e-4;
+        c.substeps = m;
+        c.end_time = 0.1;
+        const CantileverDiscMeasurement r = run_cantilever_disc(c);
+        const double mean = mean_deflection(r, c.efg_time_step, 0.098, 0.1);
+        const double difference = std::abs(mean - w.back());
+        if (m == 1) one = difference;
+        spread = std::max(spread, std::abs(difference - one));
+        substeps.add_row({(long long)m, mean, difference, r.energy_drift, r.wall_seconds});
+    }
+    s.tables.push_back(substeps);
+    Figure work;
+    work.name = "cantilever_disc_work_precision";
+    work.title = "cantilever-disc: error of the mean tip deflection against wall time";
+    work.xlabel = "wall time [s]";
+    work.ylabel = "|mean w(L) - finest| [m]";
+    work.log_x = work.log_y = true;
+    work.curves.push_back({sweep.name, "wall_s", "difference_to_finest",
+                           "EFG step 2e-4 ... 1.25e-5 s, 1 substep", "linespoints", "", ""});
+    work.curves.push_back({substeps.name, "wall_s", "difference_to_finest",
+                           "substeps 1 ... 50 at 1e-4 s", "linespoints", "", ""});
+    s.figures.push_back(work);
+
     // 5. Node grids: the EFG beam's share of the gap to Timoshenko, and the cost.
     Table grids;
     grids.name = "cantilever_disc_grids";
@@ -367,7 +399,10 @@ Study cantilever_disc_thesis(const StudyOptions&) {
          "coupled run and the oracle (a rigid contact on an undamped beam): "
          "the peak force and its time are ripple, the deflection is not. "
          "The thesis's Newmark (1.5 / 0.8) damps the ripple (algorithmic loss in the variants "
-         "table).";
+         "table). Substeps at Dt_E = 1e-4 s move the mean deflection's error by at most "
+      << fmt(spread) << " m from the single substep's " << fmt(one)
+      << " m while the cost grows with them: the body's step, not the disc's, sets the error "
+         "(the work-precision figure), so one substep is the efficient choice here.";
     s.discussion = d.str();
     return s;
 }
