@@ -122,10 +122,10 @@ Parameters nine_disc_parameters() {
                 .when("left_wall", {"efg_plate"}),
             number("plate_thickness", "length", 1.0, positive(), "plate thickness D")
                 .when("left_wall", {"efg_plate"}),
-            number("plate_nodes_x", "-", 3.0, Range{2.0, 16.0, true, true},
+            number("plate_nodes_x", "-", 3.0, Range{2.0, 9.0, true, true},
                    "EFG nodes across the plate")
                 .when("left_wall", {"efg_plate"}),
-            number("plate_nodes_y", "-", 11.0, Range{2.0, 96.0, true, true},
+            number("plate_nodes_y", "-", 11.0, Range{2.0, 41.0, true, true},
                    "EFG nodes along the plate")
                 .when("left_wall", {"efg_plate"}),
             choice("plate_enforcement", {"penalty", "nitsche"}, "penalty",
@@ -175,8 +175,10 @@ void set_plate(const Parameters& p, NineDiscSetup& s) {
     b.density = p.number("plate_density");
     b.width = p.number("plate_width");
     b.thickness = p.number("plate_thickness");
-    b.nodes_x = whole(p, "plate_nodes_x", "whole numbers in [2, 16]");
-    b.nodes_y = whole(p, "plate_nodes_y", "whole numbers in [2, 96]");
+    // Caps 9 x 41 (the study's finest coupled plate): the setup prints nothing and stays
+    // near 0.3 s, so a refusal of the step is the run's one line.
+    b.nodes_x = whole(p, "plate_nodes_x", "whole numbers in [2, 9]");
+    b.nodes_y = whole(p, "plate_nodes_y", "whole numbers in [2, 41]");
     b.enforcement = p.choice("plate_enforcement");
     ps.supports_move = p.choice("plate_supports") == "moving";
     ps.contact_velocity = p.choice("contact_velocity");
