@@ -152,4 +152,6 @@ BOOST_AUTO_TEST_CASE(
     expect_refused("run nine-disc --set left_wall=efg_plate --set layout=perturbed", "left_wall");
     expect_refused("run nine-disc --set left_wall=efg_plate --set plate_nodes_x=1",
                    "plate_nodes_x");
+    expect_refused("oracle nine-disc --set left_wall=efg_plate --set plate_supports=fixed",
+                   "plate_supports");
 }

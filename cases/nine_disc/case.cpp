@@ -390,9 +390,16 @@ CaseInfo nine_disc_case_info() {
     };
     info.oracle = [](const Parameters& p) {
         const NineDiscSetup s = nine_disc_setup(p);
+        if (s.left_wall == NineDiscLeftWall::efg_plate && !s.plate.supports_move)
+            p.reject("plate_supports", "moving for the oracle",
+                     "the oracle is the rigid-wall limit E -> infinity of four moving walls");
         const NineDiscMeasurement m = run_nine_disc_oracle(s);
         CaseResult r;
         r.engine = "oracle";
+        if (s.left_wall == NineDiscLeftWall::efg_plate)
+            r.notes.push_back("left_wall=efg_plate: the oracle is the rigid-wall limit (E -> "
+                              "infinity); the plate's effect falls as 1/E (study "
+                              "nine_disc.deformable)");
         if (s.perturbed) {
             r.output("force_C_end_of_loading", std::nullopt);
             r.output("force_C_final", network_force_c(m));

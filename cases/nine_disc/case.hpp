@@ -108,7 +108,6 @@ struct NineDiscMeasurement {
     // coupled contact's stable-step estimate and its point inverse mass g.
     std::vector<PlateSnapshot> plate_snapshots;
     std::optional<double> interface_stable_step, interface_inverse_mass;
-    std::optional<double> interface_energy_error; ///< relative to the walls' work on the discs
     double wall_seconds = 0;
 };
 
