@@ -130,14 +130,8 @@ template <class Model> NineDiscMeasurement run(const NineDiscSetup& s, const Mod
 } // namespace
 
 NineDiscMeasurement run_nine_disc_coupled(const NineDiscSetup& s) {
-    dem::ContactModelSpec spec;
-    spec.normal = "hooke";
-    spec.damping = s.damping == NineDiscDamping::contact_stiffness_proportional
-                       ? "stiffness_proportional"
-                       : "none";
-    spec.tangential = s.friction > 0 ? "linear_history" : "none";
     return dem::with_contact_model<NineDiscModels>(
-        spec, [&](const auto& model) { return run(s, model); });
+        nine_disc_contact_model(s), [&](const auto& model) { return run(s, model); });
 }
 
 } // namespace demefg::cases

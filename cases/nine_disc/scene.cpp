@@ -49,6 +49,16 @@ dem::Wall<2>* add_left_plane(const NineDiscSetup& s, dem::Scene<2>& scene) {
                             1);
 }
 
+dem::ContactModelSpec nine_disc_contact_model(const NineDiscSetup& s) {
+    dem::ContactModelSpec spec;
+    spec.normal = "hooke";
+    spec.damping = s.damping == NineDiscDamping::contact_stiffness_proportional
+                       ? "stiffness_proportional"
+                       : "none";
+    spec.tangential = s.friction > 0 ? "linear_history" : "none";
+    return spec;
+}
+
 dem::SolverOptions nine_disc_solver_options(const NineDiscSetup& s) {
     dem::SolverOptions o;
     o.dt = s.block.time_step;

@@ -24,6 +24,10 @@ using NineDiscModels = dem::ModelList<
                       dem::tangential::LinearHistory>,
     dem::ContactModel<dem::normal::Hooke, dem::damping::None, dem::tangential::LinearHistory>>;
 
+/// The setup's contact law in NineDiscModels: Hooke, the dashpot if damping is
+/// stiffness-proportional, the shear springs if the discs have friction.
+dem::ContactModelSpec nine_disc_contact_model(const NineDiscSetup& setup);
+
 /// Fills `scene` from the setup: material 0 the discs', 1 the walls' (frictionless), the
 /// discs 1..9, and the walls moving inward at the test's speed; `add_left` adds the left
 /// wall (scene wall 0) and returns it. Returns the four walls.
