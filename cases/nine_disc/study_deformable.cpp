@@ -82,15 +82,20 @@ Study nine_disc_deformable(const StudyOptions&) {
         "exact chain, oracles/nine_disc/chain_exact.hpp, to 1e-9 of F_eq under its own scheme): "
         "as E -> infinity the plate is the rigid left wall, so |F_C(E) - F_C(rigid)| is the "
         "plate's compliance, O(1/E). By the lattice's symmetry about its middle row (the plate's "
-        "supports are symmetric) disc 4 has no vertical force: its drift is 0 up to round-off.";
+        "supports are symmetric) disc 4 has no net vertical force but for the polyline's kink "
+        "at the middle node it sits on: the one contact there takes one segment's normal, "
+        "tilted by the plate's bend (slope change ~ u/h, 3e-8 rad at E = 2.1e14), a vertical "
+        "force F theta ~ 1 N held by the column's springs, |dy| ~ F theta / k ~ 7e-10.";
     s.acceptance =
         "Thesis Newmark (1.5 / 0.8): at E = 2.1e14 the force at C within 1e-3 of F_eq of the "
         "rigid run at every cycle (the plate's compliance: its edge moves ~1e-5 against overlaps "
         "~0.07); over E = 2.1e12, 2.1e13, 2.1e14 the largest difference falls with the observed "
         "order 1 in 1/E (band 0.8-1.2: the plate is linear and its static compliance is 1/E; "
         "the dynamic part is the same order). Disc 4's largest vertical displacement below 1e-9 r "
-        "for every support enforcement and contact-velocity rule (round-off of sums of forces "
-        "1e7 over masses 7.9e6; the thesis terminates at 1e-5). The end state on 3 x 11 within "
+        "for every support enforcement and contact-velocity rule (the kink's 7e-10 = 1.5e-11 r "
+        "the bound leaves a factor 70 for the variants' bends; the thesis terminates at 1e-5). The "
+        "end "
+        "state on 3 x 11 within "
         "1e-3 of the static plate under the final forces (the plate's residual motion); the "
         "static plate's successive grids converge (order 2 expected: linear MLS basis, the "
         "point loads 50 away from the sampled point).";
@@ -407,7 +412,8 @@ Study nine_disc_deformable(const StudyOptions&) {
     s.discussion =
         notes.str() +
         "Disc 4 does not drift: with symmetric supports (penalty or Nitsche) and any of the three "
-        "velocity rules its vertical displacement stays at round-off, so neither the penalty "
+        "velocity rules its vertical displacement stays at the kink's 5e-10 to 6e-10 (falling "
+        "with 1/E: 1.1e-11 at E = 1e16, 6.7e-9 at 2.1e12), so neither the penalty "
         "method's approximate supports nor eq. 6.40 causes the thesis's Fig. 6-14 drift. What "
         "does make the run asymmetric and growing is average acceleration (gamma = 1/2) with the "
         "contact dashpot: the plate's unresolved modes keep their amplitude and the dashpot "
