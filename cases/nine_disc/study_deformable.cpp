@@ -92,7 +92,7 @@ Study nine_disc_deformable(const StudyOptions&) {
         "~0.07); over E = 2.1e12, 2.1e13, 2.1e14 the largest difference falls with the observed "
         "order 1 in 1/E (band 0.8-1.2: the plate is linear and its static compliance is 1/E; "
         "the dynamic part is the same order). Disc 4's largest vertical displacement below 1e-9 r "
-        "for every support enforcement and contact-velocity rule (the kink's 7e-10 = 1.5e-11 r "
+        "for every support enforcement and contact-velocity rule (the kink's 7e-10 = 1.5e-11 r; "
         "the bound leaves a factor 70 for the variants' bends; the thesis terminates at 1e-5). The "
         "end "
         "state on 3 x 11 within "
