@@ -44,10 +44,8 @@ double departure(const cases::NineDiscSetup& s) {
     rigid.left_wall = cases::NineDiscLeftWall::rigid;
     const auto r = cases::run_nine_disc_dem(rigid);
     const auto m = cases::run_nine_disc_coupled(s);
-    double d = 0.0;
-    for (std::size_t n = 0; n < r.force_c.size(); ++n)
-        d = std::max(d, std::abs(m.force_c[n] - r.force_c[n]));
-    return d / nd::nine_disc_equilibrium_force(s.block, s.test);
+    return cases::largest_difference(m.force_c, r.force_c) /
+           nd::nine_disc_equilibrium_force(s.block, s.test);
 }
 
 double dissipative_beta(double gamma) {

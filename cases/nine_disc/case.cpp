@@ -320,13 +320,6 @@ Table disc4_table(const NineDiscMeasurement& m) {
     return t;
 }
 
-double largest_magnitude(const std::vector<double>& v) {
-    double worst = 0.0;
-    for (double x : v)
-        worst = std::max(worst, std::abs(x));
-    return worst;
-}
-
 /// The deformable variant's run (coupled EFG-DE).
 CaseResult plate_result(const NineDiscSetup& s) {
     const NineDiscMeasurement m = run_nine_disc_coupled(s);

@@ -116,6 +116,11 @@ struct NineDiscMeasurement {
 NineDiscMeasurement run_nine_disc_dem(const NineDiscSetup& setup);
 NineDiscMeasurement run_nine_disc_coupled(const NineDiscSetup& setup);
 
+/// max_n |v_n| and max_n |a_n - b_n| over the common length (0 for empty series): the
+/// largest drift of a series and the largest gap between two runs' series.
+double largest_magnitude(const std::vector<double>& v);
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b);
+
 /// max |F_t|/F_n over the compressive contacts (0 when none).
 double max_tangential_ratio(const std::vector<NineDiscContactForce>& contacts);
 

@@ -1,6 +1,7 @@
 // The nine-disc scene; see scene.hpp.
 #include "cases/nine_disc/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace demefg::cases {
@@ -47,6 +48,20 @@ build_nine_disc_scene(const NineDiscSetup& s, dem::Scene<2>& scene,
 dem::Wall<2>* add_left_plane(const NineDiscSetup& s, dem::Scene<2>& scene) {
     return &scene.add_plane(Vec<2>(s.layout.left, 0), Vec<2>(1, 0), Vec<2>(s.test.wall_speed, 0),
                             1);
+}
+
+double largest_magnitude(const std::vector<double>& v) {
+    double d = 0.0;
+    for (double x : v)
+        d = std::max(d, std::abs(x));
+    return d;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t n = 0; n < std::min(a.size(), b.size()); ++n)
+        d = std::max(d, std::abs(a[n] - b[n]));
+    return d;
 }
 
 dem::ContactModelSpec nine_disc_contact_model(const NineDiscSetup& s) {

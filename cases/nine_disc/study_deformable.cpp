@@ -35,21 +35,6 @@ NineDiscSetup plate_setup(const nd::NineDiscTest& test, double youngs_modulus) {
     return s;
 }
 
-/// max over cycles |a - b|.
-double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
-    double d = 0.0;
-    for (std::size_t n = 0; n < std::min(a.size(), b.size()); ++n)
-        d = std::max(d, std::abs(a[n] - b[n]));
-    return d;
-}
-
-double largest_magnitude(const std::vector<double>& v) {
-    double d = 0.0;
-    for (double x : v)
-        d = std::max(d, std::abs(x));
-    return d;
-}
-
 /// Thesis Table 6-2 (E = 2.1e14; the thesis does not say which test): u_x at nodes 1, 11,
 /// 12, 22, 23, 24, 25, 31, 32, 33 at cycles 10 and 150.
 struct ThesisNode {

@@ -69,8 +69,6 @@ class EfgBoundaryWall final : public dem::Wall<2> {
     }
     static BoundaryLocation locate(const Vec2& x, int feature, const std::vector<Vec2>& vertices);
 
-    /// The prescribed translation w so far [m] (zero unless the wall has a velocity).
-    const Vec2& translation() const { return translation_; }
     const std::vector<Vec2>& vertices() const { return vertices_; }
     const std::vector<Vec2>& vertex_velocities() const { return vertex_velocity_; }
     const EfgBoundary& boundary() const { return *boundary_; }
