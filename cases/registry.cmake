@@ -24,6 +24,8 @@ demefg_case(impact-benchmark
   "Chung & Ooi's (2011) benchmark impacts 1-8 for DEM codes: Hertz-Mindlin spheres on a plane and on each other, against the contact ODE and the rigid-body map")
 demefg_case(cantilever-disc
   "disc released on the free end of an EFG cantilever: the coupled EFG-DE method against the tip-mass cantilever (thesis §6.4.1, Fig. 6-8, 6-11)")
+demefg_case(packing
+  "the direct-shear sand poured and settled in its box, spheres or discs, any count (thesis §3.2, Table 3-1): statics of the bed; the LAMMPS comparison scene")
 demefg_case(cantilever-efg
   "EFG Timoshenko & Goodier cantilever: static errors, frequencies, Newmark free vibration (thesis §6.2-6.3)")
 

@@ -2,3 +2,5 @@
 demefg_add_test(bench_restitution SOURCES bench_restitution.cpp LABELS bench LIBS demefg_cases)
 demefg_add_test(bench_contact_ode SOURCES bench_contact_ode.cpp LABELS bench LIBS demefg_cases)
 demefg_add_test(bench_packing SOURCES bench_packing.cpp LABELS bench LIBS demefg_core)
+demefg_add_test(bench_lammps_packing SOURCES bench_lammps_packing.cpp LABELS bench
+                LIBS demefg_cases)

@@ -7,3 +7,8 @@ demefg_add_test(crosscode_yade_driver SOURCES crosscode_yade_driver.cpp LABELS c
                 LIBS demefg_cases)
 set_tests_properties(crosscode_yade_driver PROPERTIES SKIP_REGULAR_EXPRESSION
                      "is not installed \\(")
+# The packing's LAMMPS export against the kernel, grain by grain (cases/packing/).
+demefg_add_test(crosscode_packing_export SOURCES crosscode_packing_export.cpp LABELS crosscode
+                LIBS demefg_cases)
+set_tests_properties(crosscode_packing_export PROPERTIES SKIP_REGULAR_EXPRESSION
+                     "is not installed \\(")

@@ -14,3 +14,6 @@ demefg_add_test(coupling_stability SOURCES coupling_stability.cpp LABELS stress
 # soft plate above the coupled contact's estimate (stress).
 demefg_add_test(nine_disc_plate_stability SOURCES nine_disc_plate_stability.cpp LABELS stress
                 LIBS demefg_cases)
+# The packing case: its columns against statics, a pour at rest, reruns bit for bit, the
+# LAMMPS export's constants (verification).
+demefg_add_test(packing_case SOURCES packing_case.cpp LABELS verification LIBS demefg_cases)

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -79,8 +80,7 @@ Ending run_demefg(const std::vector<std::string>& args, const fs::path& dir) {
         const int null = ::open("/dev/null", O_WRONLY);
         ::dup2(fd, 2);
         ::dup2(null, 1);
-        ::setenv("DEMEFG_PROGRESS_AFTER", "1", 1);
-        ::execv(argv[0], argv.data());
+        ::execv(argv[0], argv.data()); // DEMEFG_PROGRESS_AFTER set by the parent, before threads
         ::_exit(127);
     }
     Ending e;
@@ -201,6 +201,13 @@ std::vector<std::string> extremes(const Parameters& base, const ParameterSpec& s
     return out;
 }
 
+// Cases whose default scene runs for minutes (packing: 6,000 grains settling over 1.7e6
+// steps) are fuzzed on a small scene: these settings are added to every setting that does not
+// set the same parameter itself, so each run ends within the limit and is checked in full.
+const std::map<std::string, std::vector<std::string>> small_scene = {
+    {"packing", {"particles=60", "box_width=0.01", "duration=5e-4"}},
+};
+
 std::vector<std::string> names_of(const Parameters& p) {
     std::vector<std::string> n = {"--set", "--out"};
     for (const ParameterSpec& s : p.specs())
@@ -221,7 +228,12 @@ BOOST_AUTO_TEST_CASE(
         "and nothing written, or 3 with a message and no result.json; a run still going "
         "after 20 s has printed progress.")) {
     const fs::path base_dir = demefg::verification::scratch_folder("run_fuzz");
-    Tally tally;
+    ::setenv("DEMEFG_PROGRESS_AFTER", "1", 1); // inherited by every run
+    struct Run {
+        std::string what;
+        std::vector<std::string> args, names;
+    };
+    std::vector<Run> runs;
     for (const CaseInfo& c : all_cases()) {
         const Parameters base = c.parameters();
         const std::vector<std::string> names = names_of(base);
@@ -243,6 +255,15 @@ BOOST_AUTO_TEST_CASE(
                 }
             }
             out.insert(out.end(), setting.begin(), setting.end());
+            if (const auto small = small_scene.find(c.name); small != small_scene.end())
+                for (const std::string& nv : small->second) {
+                    const std::string name = nv.substr(0, nv.find('='));
+                    const bool set_here =
+                        std::any_of(setting.begin(), setting.end(), [&](const std::string& x) {
+                            return x.substr(0, x.find('=')) == name;
+                        });
+                    if (!set_here) out.insert(out.begin(), nv);
+                }
             return out;
         };
         std::vector<std::vector<std::string>> settings; // each: NAME=VALUE...
@@ -266,9 +287,24 @@ BOOST_AUTO_TEST_CASE(
                     args.push_back(s);
                     what += " --set " + s;
                 }
-                check_contract(what, run_demefg(args, base_dir / "run"), names, tally);
+                runs.push_back({what, args, names});
             }
     }
+    // The runs are independent processes: two workers take them in turn (the machine's two
+    // cores), each in its own folder; the endings are checked afterwards in catalogue order,
+    // so the log is the same for any interleaving.
+    std::vector<Ending> endings(runs.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < runs.size(); i = next++)
+            endings[i] = run_demefg(runs[i].args, base_dir / ("run" + std::to_string(i)));
+    };
+    std::thread second(worker);
+    worker();
+    second.join();
+    Tally tally;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        check_contract(runs[i].what, endings[i], runs[i].names, tally);
     std::ostringstream counts;
     for (const auto& [status, count] : tally.by_status)
         counts << " status " << status << ": " << count << ";";

@@ -4,9 +4,11 @@
 //   demefg oracle CASE [--set NAME=VALUE]... [--out DIR]
 //   demefg report [--out DIR] [--quick] [--filter REGEX]
 //   demefg bench [--filter REGEX]
+//   demefg export lammps CASE [--set NAME=VALUE]... [--out DIR]
 // Bad input: one line on stderr naming what is wrong and the allowed range, exit status 2,
 // nothing written.
 #include "cases/cli/bench_runner.hpp"
+#include "cases/framework/atomic_files.hpp"
 #include "cases/framework/case_registry.hpp"
 #include "cases/framework/number_text.hpp"
 #include "cases/framework/result_writer.hpp"
@@ -25,11 +27,13 @@ using namespace demefg::cases;
 
 namespace {
 
-constexpr const char* usage = "usage: demefg list\n"
-                              "       demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]\n"
-                              "       demefg oracle CASE [--set NAME=VALUE]... [--out DIR]\n"
-                              "       demefg report [--out DIR] [--quick] [--filter REGEX]\n"
-                              "       demefg bench [--filter REGEX]\n";
+constexpr const char* usage =
+    "usage: demefg list\n"
+    "       demefg run CASE [--set NAME=VALUE]... [--out DIR] [--vtk N]\n"
+    "       demefg oracle CASE [--set NAME=VALUE]... [--out DIR]\n"
+    "       demefg report [--out DIR] [--quick] [--filter REGEX]\n"
+    "       demefg bench [--filter REGEX]\n"
+    "       demefg export lammps CASE [--set NAME=VALUE]... [--out DIR]\n";
 
 int list() {
     std::cout << "cases:\n";
@@ -85,6 +89,51 @@ int run_case(const std::vector<std::string>& args, bool oracle) {
     return 0;
 }
 
+// demefg export lammps CASE ...: the case's LAMMPS deck and data file in DIR (default
+// out/CASE-lammps), written as a whole or not at all.
+int export_case(const std::vector<std::string>& args) {
+    if (args.size() < 2 || args[1] != "lammps")
+        throw UsageError("export: the target must be lammps (demefg export lammps CASE "
+                         "[--set NAME=VALUE]... [--out DIR])");
+    if (args.size() < 3) throw UsageError(std::string("missing CASE\n") + usage);
+    const CaseInfo& info = find_case(args[2]);
+    if (!info.export_lammps) {
+        std::string with;
+        for (const auto& c : all_cases())
+            if (c.export_lammps) with += (with.empty() ? "" : ", ") + c.name;
+        throw UsageError("case " + info.name + " has no LAMMPS export (cases with one: " + with +
+                         ")");
+    }
+    Parameters params = info.parameters();
+    std::string out = "out/" + info.name + "-lammps";
+    for (std::size_t i = 3; i < args.size(); ++i) {
+        if (args[i] == "--set")
+            params.set(value_after(args, i));
+        else if (args[i] == "--out")
+            out = value_after(args, i);
+        else
+            throw UsageError("unknown option '" + args[i] + "'");
+    }
+    params.check_applicability();
+    StagedDirectory folder = open_output_folder(out, "export.json");
+    const std::vector<ExportFile> files = info.export_lammps(params);
+    std::string manifest = "{\"case\": \"" + info.name + "\", \"target\": \"lammps\", \"files\": [";
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        write_file_atomically((std::filesystem::path(folder.path()) / files[k].name).string(),
+                              files[k].text);
+        manifest += (k ? ", \"" : "\"") + files[k].name + "\"";
+    }
+    write_file_atomically((std::filesystem::path(folder.path()) / "export.json").string(),
+                          manifest + "]}\n");
+    folder.commit();
+    std::cout << "demefg export lammps " << info.name << " -> " << out << ":";
+    for (const auto& f : files)
+        std::cout << " " << f.name;
+    std::cout << "\n  run it: cd " << out << " && lmp -in " << files.front().name
+              << "   (under MPI: mpirun -np N lmp -in " << files.front().name << ")\n";
+    return 0;
+}
+
 int report(const std::vector<std::string>& args) {
     demefg::reports::ReportOptions options;
     for (std::size_t i = 1; i < args.size(); ++i) {
@@ -112,6 +161,7 @@ int main(int argc, char** argv) {
         if (command == "oracle") return run_case(args, true);
         if (command == "report") return report(args);
         if (command == "bench") return run_benchmarks(args);
+        if (command == "export") return export_case(args);
         if (command == "--help" || command == "help") {
             std::cout << usage;
             return 0;

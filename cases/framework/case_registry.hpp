@@ -39,6 +39,12 @@ struct RunOptions {
     std::string out_dir; ///< where snapshots go (the run's --out directory)
 };
 
+/// One file of an export to another code (a LAMMPS input deck, its data file).
+struct ExportFile {
+    std::string name; ///< file name in the export folder
+    std::string text;
+};
+
 struct CaseInfo {
     std::string name;
     std::string summary; ///< one line: experiment and thesis figure
@@ -46,6 +52,10 @@ struct CaseInfo {
     std::function<CaseResult(const Parameters&, const RunOptions&)> run;
     std::function<CaseResult(const Parameters&)> oracle;
     bool writes_snapshots = false; ///< has particles: `--vtk N` applies
+    /// `demefg export lammps`: the deck and data file that reproduce the case's scene and
+    /// contact law in LAMMPS (throws UsageError naming what LAMMPS cannot express); empty for
+    /// a case without one.
+    std::function<std::vector<ExportFile>(const Parameters&)> export_lammps;
 };
 
 /// Every case, in the order of cases/registry.cmake (generated from it).

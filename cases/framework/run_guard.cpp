@@ -57,7 +57,7 @@ CaseResult guarded_run(const std::string& case_name, const std::string& engine,
     return result;
 }
 
-StagedDirectory open_output_folder(const std::string& dir) {
+StagedDirectory open_output_folder(const std::string& dir, const std::string& marker) {
     namespace fs = std::filesystem;
     const fs::path out = fs::path(dir).lexically_normal();
     std::error_code ec;
@@ -65,9 +65,10 @@ StagedDirectory open_output_folder(const std::string& dir) {
     if (fs::exists(out, ec)) {
         if (!fs::is_directory(out, ec))
             throw UsageError("option --out = '" + dir + "' is a file, not a folder");
-        if (!fs::is_empty(out, ec) && !fs::exists(out / "result.json", ec))
-            throw UsageError("option --out = '" + dir +
-                             "' is a folder with files but no result.json; demefg replaces its "
+        if (!fs::is_empty(out, ec) && !fs::exists(out / marker, ec))
+            throw UsageError("option --out = '" + dir + "' is a folder with files but no " +
+                             marker +
+                             "; demefg replaces its "
                              "output folder whole, so name a new or empty folder, or an earlier "
                              "demefg output");
     }

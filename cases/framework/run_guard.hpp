@@ -32,9 +32,11 @@ CaseResult guarded_run(const std::string& case_name, const std::string& engine,
 
 /// "--out" checked before any work and opened as a staged folder (DIR.incomplete, swapped in
 /// whole when the run has answered; removed if it does not). Refused (UsageError) when DIR is
-/// a file, when it is a folder that holds files but no result.json (not a demefg output: its
-/// files would be lost), or when the staging folder cannot be created beside it. Replacing
-/// an earlier output whole leaves no stale file of another case or run.
-StagedDirectory open_output_folder(const std::string& dir);
+/// a file, when it is a folder that holds files but no `marker` (result.json for a run,
+/// export.json for an export: not a demefg output, its files would be lost), or when the
+/// staging folder cannot be created beside it. Replacing an earlier output whole leaves no
+/// stale file of another case or run.
+StagedDirectory open_output_folder(const std::string& dir,
+                                   const std::string& marker = "result.json");
 
 } // namespace demefg::cases
