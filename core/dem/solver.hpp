@@ -557,6 +557,14 @@ template <int D, class Model> class Solver {
             // The listed pairs (i, j), j > i, in order; fixed-fixed pairs are never listed.
             for (; k < pairs.size() && std::size_t(pairs[k].i) == i; ++k) {
                 const std::size_t j = std::size_t(pairs[k].j);
+                // Most listed pairs do not touch: rejected on the squared distance, without
+                // the square root and the contact point. The margin (8 ulps of the squared
+                // reach) keeps every pair the exact test below would accept, so the contacts
+                // are the same, bit for bit.
+                const double reach = p.radius[i] + p.radius[j];
+                if ((p.position[i] - p.position[j]).squaredNorm() >
+                    reach * reach * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))
+                    continue;
                 const auto g = geometry::sphere_sphere<D>(p.position[i], p.radius[i], p.position[j],
                                                           p.radius[j]);
                 if (g.overlap > 0.0) add_contact(int(i), int(j), 0, PartnerKind::particle, g);
@@ -684,7 +692,36 @@ template <int D, class Model> class Solver {
         return effective_mass(a, b);
     }
 
+    /// The checks of every contact evaluation: the springs' stability (stability_guard) and
+    /// the blow-up (overlap beyond max_overlap_fraction of the smaller radius, a non-finite
+    /// force). The tests are inline; what builds the message is out of line (cold).
     void check_contact(const contact_type& c) const {
+        const auto& p = scene_.particles;
+        bool unstable = false;
+        if (options_.stability_guard) {
+            unstable = !step_is_stable(c.force.tangent_stiffness, c.force.damping_coefficient,
+                                       normal_stability_mass(c), options_.dt);
+            if constexpr (Model::frictional)
+                unstable =
+                    unstable ||
+                    !step_is_stable(c.tangential.stiffness, c.tangential.damping_coefficient,
+                                    tangential_factor(c) * c.pair.effective_mass, options_.dt);
+            if constexpr (Model::rolling_type::active)
+                unstable =
+                    unstable || (c.rolling.stiffness > 0.0 &&
+                                 !step_is_stable(c.rolling.stiffness, c.rolling.damping_coefficient,
+                                                 rolling_inertia(c), options_.dt));
+        }
+        double r = p.radius[std::size_t(c.particle)];
+        if (c.kind == PartnerKind::particle) r = std::min(r, p.radius[std::size_t(c.partner)]);
+        if (unstable || c.overlap > options_.max_overlap_fraction * r ||
+            !std::isfinite(c.force.total))
+            report_bad_contact(c);
+    }
+
+    /// Throws the InstabilityError check_contact found for c, with the step, the contact and
+    /// its stable step.
+    [[gnu::cold, gnu::noinline]] void report_bad_contact(const contact_type& c) const {
         const auto& p = scene_.particles;
         const double m_c = normal_stability_mass(c);
         if (options_.stability_guard &&
