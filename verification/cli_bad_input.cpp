@@ -161,13 +161,15 @@ BOOST_AUTO_TEST_CASE(
     *boost::unit_test::description(
         "packing: a count above the memory cap (with its estimate), a time step at the stable "
         "limit, radius_max below radius_min, a box narrower than one grain; export: a case "
-        "without one, a target other than lammps, the viscous dashpot on unequal grains.")) {
+        "without one, a target other than lammps, the viscous dashpot on unequal grains; the "
+        "restitution export: the viscous dashpot on a Hertz spring.")) {
     expect_refused("run packing --set particles=1e8", "GiB");
     expect_refused("run packing --set time_step=1e-6", "time_step");
     expect_refused("run packing --set radius_max=1e-3", "radius_max");
     expect_refused("run packing --set box_width=0.002", "box_width");
     expect_refused("run packing --set particles=10", "particles");
-    expect_refused("export lammps restitution", "packing");
+    expect_refused("export lammps asperity", "cases with one: restitution, packing");
+    expect_refused("export lammps restitution --set model=hertz", "dashpot");
     expect_refused("export vtk packing", "lammps");
     expect_refused("export lammps packing", "damping");
     expect_refused("export lammps packing --set particles=2.5", "particles");
@@ -175,4 +177,9 @@ BOOST_AUTO_TEST_CASE(
         run_demefg("export lammps packing --set damping=mass_velocity --set particles=50");
     BOOST_TEST(ok.status == 0);
     BOOST_TEST(ok.wrote_output);
+    const CliOutcome hertz =
+        run_demefg("export lammps restitution --set model=hertz --set "
+                   "dashpot=stiffness_proportional --set stiffness_damping=1e-6");
+    BOOST_TEST(hertz.status == 0);
+    BOOST_TEST(hertz.wrote_output);
 }

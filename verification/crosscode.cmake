@@ -12,3 +12,8 @@ demefg_add_test(crosscode_packing_export SOURCES crosscode_packing_export.cpp LA
                 LIBS demefg_cases)
 set_tests_properties(crosscode_packing_export PROPERTIES SKIP_REGULAR_EXPRESSION
                      "is not installed \\(")
+# The restitution case's LAMMPS export against the kernel, step for step (cases/restitution/).
+demefg_add_test(crosscode_restitution_export SOURCES crosscode_restitution_export.cpp
+                LABELS crosscode LIBS demefg_cases)
+set_tests_properties(crosscode_restitution_export PROPERTIES SKIP_REGULAR_EXPRESSION
+                     "is not installed \\(")

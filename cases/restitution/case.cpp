@@ -373,6 +373,7 @@ CaseInfo restitution_case_info() {
     CaseInfo info;
     info.writes_snapshots = true;
     info.parameters = restitution_parameters;
+    info.export_lammps = restitution_lammps_export;
     info.run = [](const Parameters& p, const RunOptions& o) {
         const RestitutionSetup s = restitution_setup(p);
         DemControls controls;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace demefg::cases {
 
@@ -70,6 +71,18 @@ struct DemControls {
     long vtk_every = 0;
     std::string vtk_dir;
 };
+
+/// Where the kernel's run starts: the bead's lowest point `gap` [m] above the base, moving
+/// down at `speed` [m/s], so that it touches at t = (3 + touch_phase) dt at the impact speed V.
+/// Throws UsageError when V is too small for dt (V < 3.5 g dt at the default phase).
+struct DropStart {
+    double gap = 0, speed = 0;
+};
+DropStart drop_start(const RestitutionSetup& setup, double touch_phase = 0.5);
+
+/// `demefg export lammps restitution`: the deck in.restitution (cases/restitution/
+/// lammps_export.cpp). Refuses (UsageError) a law LAMMPS cannot express.
+std::vector<ExportFile> restitution_lammps_export(const Parameters& params);
 
 /// The kernel run; `history` receives (t, overlap, force, velocity) rows when requested.
 /// Throws dem::InstabilityError on a blow-up, BeadAtRest if the bead cannot leave the base.

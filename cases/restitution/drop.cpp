@@ -27,24 +27,32 @@
 
 namespace demefg::cases {
 
+/// Start so that the touch falls at t_touch = (3 + touch_phase) dt (3.5 dt by default, half-way
+/// between two levels): the phase of the touch inside a step is then the same for every dt,
+/// and convergence sweeps see the integrator's error rather than a phase that jumps with dt
+/// (the spread over phases is measured in the dt-convergence study). Speed at the touch is V.
+DropStart drop_start(const RestitutionSetup& s, double touch_phase) {
+    const double V = s.impact_speed, g = s.gravity, dt = s.dt;
+    const double t_touch = (3.0 + touch_phase) * dt;
+    DropStart start;
+    start.gap = V * t_touch - 0.5 * g * t_touch * t_touch;
+    start.speed = V - g * t_touch;
+    if (!(start.gap > 0.0 && start.speed >= 0.0))
+        throw UsageError("impact_velocity = " + format_number(V) +
+                         " m/s is too small for the time step (it must exceed 3.5 g dt = " +
+                         format_number(3.5 * g * dt) + " m/s)");
+    return start;
+}
+
 namespace {
 
 // --- 1. The scene ------------------------------------------------------------------------
 
-// Start so that the touch falls at t_touch = (3 + touch_phase) dt (3.5 dt by default, half-way
-// between two levels): the phase of the touch inside a step is then the same for every dt,
-// and convergence sweeps see the integrator's error rather than a phase that jumps with dt
-// (the spread over phases is measured in the dt-convergence study). Speed at the touch is V.
+// The bead at its drop_start above the base.
 template <int D> dem::Scene<D> drop_scene(const RestitutionSetup& s, double touch_phase) {
     using demefg::Vec;
-    const double V = s.impact_speed, g = s.gravity, dt = s.dt;
-    const double t_touch = (3.0 + touch_phase) * dt;
-    const double gap = V * t_touch - 0.5 * g * t_touch * t_touch;
-    const double start_speed = V - g * t_touch;
-    if (!(gap > 0.0 && start_speed >= 0.0))
-        throw UsageError("impact_velocity = " + format_number(V) +
-                         " m/s is too small for the time step (it must exceed 3.5 g dt = " +
-                         format_number(3.5 * g * dt) + " m/s)");
+    const DropStart start = drop_start(s, touch_phase);
+    const double gap = start.gap, start_speed = start.speed, g = s.gravity;
     dem::Scene<D> scene;
     scene.thickness = s.thickness;
     const Vec<D> up = Vec<D>::Unit(D - 1);
