@@ -18,12 +18,14 @@
 //   3. kinematics (relative velocity at the contact point, spins included) and the model's
 //      evaluation: normal force, tangential force, their torques on both bodies;
 //   4. the stability check (dem/stability.hpp: the lagged-dashpot limit on the normal spring
-//      and, with friction, on the shear spring) and the blow-up check; each throws
+//      and, with friction, on the shear spring; once, at the opening step, for a model whose
+//      stiffnesses are fixed when the contact opens) and the blow-up check; each throws
 //      InstabilityError with the step and the contact.
 //
 // What a scene does not need is skipped: fixed particles are not integrated, fixed-fixed
 // pairs are never tested, spins and torques exist only for models with a tangential or
-// rolling part, and the energy ledger costs nothing when track_energy is off.
+// rolling part, and the energy ledger costs nothing when track_energy is off (the sub-models
+// are not asked for their strain energies and slip work then).
 // Clumps (dem/clumps.hpp; 2D): a scene with clumps takes a second instantiation of the step
 // loop, which skips the members in the particle pass and then, per clump, sums the members'
 // contact forces and torques (T = sum (x_k - X) x F_k + T_k), kicks V and omega with the same
@@ -578,7 +580,8 @@ template <int D, class Model> class Solver {
                      const geometry::ContactGeometry<D>& g) {
         auto& p = scene_.particles;
         const auto si = std::size_t(i), sj = std::size_t(partner);
-        contact_type c;
+        // Built in place at the end of this step's list (a record is a few hundred bytes).
+        contact_type& c = contacts_.emplace_back();
         c.particle = i;
         c.partner = partner;
         c.feature = feature;
@@ -588,6 +591,7 @@ template <int D, class Model> class Solver {
         // 2. The predecessor: carry parameters and history, or open the contact.
         while (cursor_ < previous_.size() && contact_before(previous_[cursor_], c))
             ended_.push_back(previous_[cursor_++]);
+        bool opened = false;
         if (cursor_ < previous_.size() && !contact_before(c, previous_[cursor_])) {
             const contact_type& before = previous_[cursor_++];
             c.pair = before.pair;
@@ -599,6 +603,7 @@ template <int D, class Model> class Solver {
         } else {
             c.pair = model_.prepare(material_pair(c));
             c.steps_in_contact = 1;
+            opened = true;
         }
         // 3. Kinematics and evaluation.
         ContactKinematics<D> kin;
@@ -606,6 +611,7 @@ template <int D, class Model> class Solver {
         kin.normal = g.normal;
         kin.point = g.point;
         kin.dt = options_.dt;
+        kin.energy = options_.track_energy;
         kin.branch_length = p.radius[si] - 0.5 * g.overlap;
         Vec<D> v_partner = kind == PartnerKind::particle
                                ? p.velocity[sj]
@@ -631,7 +637,7 @@ template <int D, class Model> class Solver {
         c.force = out.normal;
         c.tangential = out.tangential;
         c.rolling = out.rolling;
-        check_contact(c);
+        check_contact(c, opened);
         // Forces and torques on both bodies.
         p.force[si] += c.force.total * g.normal;
         if (kind == PartnerKind::particle) p.force[sj] -= c.force.total * g.normal;
@@ -648,7 +654,6 @@ template <int D, class Model> class Solver {
             p.torque[si] += c.rolling.torque;
             if (kind == PartnerKind::particle) p.torque[sj] -= c.rolling.torque;
         }
-        contacts_.push_back(c);
     }
 
     MaterialPair material_pair(const contact_type& c) const {
@@ -694,11 +699,15 @@ template <int D, class Model> class Solver {
 
     /// The checks of every contact evaluation: the springs' stability (stability_guard) and
     /// the blow-up (overlap beyond max_overlap_fraction of the smaller radius, a non-finite
-    /// force). The tests are inline; what builds the message is out of line (cold).
-    void check_contact(const contact_type& c) const {
+    /// force). The tests are inline; what builds the message is out of line (cold). A model
+    /// whose stiffnesses and dashpot coefficients are fixed when the contact opens
+    /// (Model::fixed_stiffness) is stable for the contact's life if it is at the opening step
+    /// (dt, the pair's masses and the clumps' factors do not change during a run), so its
+    /// stability is checked then only: the same step throws, with the same message.
+    void check_contact(const contact_type& c, bool opened) const {
         const auto& p = scene_.particles;
         bool unstable = false;
-        if (options_.stability_guard) {
+        if (options_.stability_guard && (opened || !Model::fixed_stiffness)) {
             unstable = !step_is_stable(c.force.tangent_stiffness, c.force.damping_coefficient,
                                        normal_stability_mass(c), options_.dt);
             if constexpr (Model::frictional)

@@ -17,6 +17,7 @@
 #include "dem/material.hpp"
 
 #include <string>
+#include <type_traits>
 
 namespace demefg::dem {
 
@@ -35,6 +36,21 @@ struct ContactModel {
     /// The scene needs tangential history and spins only for these.
     static constexpr bool frictional = Tangential::active;
     static constexpr bool needs_spin = Tangential::active || Rolling::active;
+    /// Every stiffness and dashpot coefficient of a contact is fixed when it opens: a linear
+    /// spring with a dashpot whose coefficient does not vary with the overlap (each listed
+    /// here; a sub-model added later is checked every step until listed), a linear or no
+    /// shear spring, no rolling spring. The solver then checks the step's stability once per
+    /// contact (dem/solver.hpp, check_contact).
+    static constexpr bool fixed_stiffness =
+        std::is_same_v<Normal, normal::Hooke> &&
+        (std::is_same_v<Damping, damping::None> || std::is_same_v<Damping, damping::Viscous> ||
+         std::is_same_v<Damping, damping::StiffnessProportional> ||
+         std::is_same_v<Damping, damping::MassVelocity> ||
+         std::is_same_v<Damping,
+                        damping::Velocity>)&&(std::is_same_v<Tangential, tangential::None> ||
+                                              std::is_same_v<
+                                                  Tangential,
+                                                  tangential::LinearHistory>)&&!Rolling::active;
 
     Normal normal{};
     Damping damping{};

@@ -22,6 +22,9 @@ template <int D> struct ContactKinematics {
     double dt = 0.0;             ///< [s]
     /// omega_i - omega_j (the partner's 0 for a wall) [rad/s]; set for models with spin.
     Spin<D> relative_spin = zero_spin<D>();
+    /// Whether the sub-models fill their energy outputs (strain_energy, slip_work): the
+    /// solver asks for them only when it keeps the energy ledger (track_energy).
+    bool energy = true;
 };
 
 } // namespace demefg::dem

@@ -77,10 +77,11 @@ inline double tangential_damping_ratio(const char* model, const MaterialPair& m)
 /// [N s/m] on v_t, the current k_t [N/m] and the cap mu N [N] (the rule in the header comment).
 /// On the cap S is reset (S = F + eta_t v_t; without a dashpot, S = F). The slider's work:
 /// without a dashpot cap (|S_trial| - cap)/k_t, the Jenkins element driven along the step's
-/// displacement (exact for any increment); with one, cap |S_trial - S|/k_t.
+/// displacement (exact for any increment); with one, cap |S_trial - S|/k_t. Without `energy`
+/// those two stay 0 (the force and the reset are the same, bit for bit).
 template <int D>
 TangentialForce<D> capped_force(Vec<D>& spring_force, const Vec<D>& v_t, double eta,
-                                double stiffness, double cap) {
+                                double stiffness, double cap, bool energy) {
     TangentialForce<D> out;
     out.stiffness = stiffness;
     out.damping_coefficient = eta;
@@ -94,15 +95,17 @@ TangentialForce<D> capped_force(Vec<D>& spring_force, const Vec<D>& v_t, double 
         out.sliding = true;
         if (dashpot) {
             const Vec<D> reset = out.force + eta * v_t;
-            out.slip_work = cap * (spring_force - reset).norm() / stiffness;
+            if (energy) out.slip_work = cap * (spring_force - reset).norm() / stiffness;
             spring_force = reset;
-            out.strain_energy = 0.5 * spring_force.squaredNorm() / stiffness;
+            if (energy) out.strain_energy = 0.5 * spring_force.squaredNorm() / stiffness;
         } else {
             spring_force = out.force;
-            out.strain_energy = 0.5 * cap * cap / stiffness;
-            out.slip_work = cap * (trial - cap) / stiffness;
+            if (energy) {
+                out.strain_energy = 0.5 * cap * cap / stiffness;
+                out.slip_work = cap * (trial - cap) / stiffness;
+            }
         }
-    } else {
+    } else if (energy) {
         out.strain_energy = 0.5 * (dashpot ? spring_force.squaredNorm() : trial2) / stiffness;
     }
     return out;
@@ -152,8 +155,9 @@ struct LinearHistory {
         h.spring += k.dt * v_t;
         Vec<D> spring_force = -p.stiffness * h.spring;
         const double cap = p.friction * std::max(normal.total, 0.0);
-        const auto out = capped_force<D>(
-            spring_force, v_t, p.dashpot_ratio * normal.damping_coefficient, p.stiffness, cap);
+        const auto out =
+            capped_force<D>(spring_force, v_t, p.dashpot_ratio * normal.damping_coefficient,
+                            p.stiffness, cap, k.energy);
         if (out.sliding) h.spring = -spring_force / p.stiffness;
         return out;
     }
@@ -219,7 +223,7 @@ struct MindlinForce {
         h.spring_force -= (k_t * k.dt) * v_t;
         const double cap = p.friction * std::max(normal.total, 0.0);
         return capped_force<D>(h.spring_force, v_t, p.dashpot_ratio * normal.damping_coefficient,
-                               k_t, cap);
+                               k_t, cap, k.energy);
     }
 };
 
