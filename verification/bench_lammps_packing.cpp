@@ -16,6 +16,7 @@
 #include "cases/packing/case.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -87,6 +88,36 @@ void compare(const crosscode::PeerProgram& lmp, int dimension, bool friction) {
     std::printf("  demefg %10.3e, LAMMPS %10.3e particle-steps/s (medians of %d); demefg / LAMMPS "
                 "= %.2f\n",
                 median(ours), median(theirs), repetitions, median(ours) / median(theirs));
+    // What one step moves through memory: each contact reads its predecessor's record and
+    // writes its own, and reads and writes two particles' state (position, velocity, spin,
+    // radius, mass, force, torque); the sum over the contacts per step against the run's rate.
+    const double contacts = double(m.grain_contacts + m.wall_contacts);
+    const double per_particle = m.particle_bytes / double(s.particles);
+    const double per_contact = 2.0 * m.contact_record_bytes + 2.0 * per_particle;
+    const double steps_per_second = median(ours) / double(s.particles);
+    std::printf("  memory: %.0f B per particle (arrays), %.0f B per contact record, solver lists "
+                "%.2f MB (%.0f B per particle); the contact loop moves ~%.0f B per contact, "
+                "%.2f GB/s at this rate\n",
+                per_particle, m.contact_record_bytes, m.solver_bytes / 1e6,
+                m.solver_bytes / double(s.particles), per_contact,
+                per_contact * contacts * steps_per_second / 1e9);
+}
+
+/// The machine's memory bandwidth for a copy far beyond the caches (2 x 256 MB, read + write
+/// counted), best of three [GB/s]: the bound the contact loop's traffic is measured against.
+double copy_bandwidth() {
+    const std::size_t n = std::size_t(1) << 25; // 32 Mi doubles = 256 MB
+    std::vector<double> a(n, 1.0), b(n, 0.0);
+    double best = 0;
+    for (int rep = 0; rep < 3; ++rep) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::copy(a.begin(), a.end(), b.begin());
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        best = std::max(best, 2.0 * double(n * sizeof(double)) / t / 1e9);
+        a[rep] = b[n - 1 - std::size_t(rep)]; // keep the copies observable
+    }
+    return best;
 }
 
 } // namespace
@@ -99,6 +130,7 @@ BOOST_AUTO_TEST_CASE(settled_packing_demefg_against_lammps) {
     }
     std::printf("LAMMPS %s (%s), one process, one thread\n", lmp->version.c_str(),
                 lmp->executable.c_str());
+    std::printf("memory bandwidth (copy of 256 MB, best of 3): %.1f GB/s\n", copy_bandwidth());
     for (int dimension : {3, 2})
         for (bool friction : {true, false})
             compare(*lmp, dimension, friction);

@@ -62,21 +62,24 @@ template <int D> dem::Scene<D> packing_scene(const PackingSetup& s);
 /// What a run measured at its end.
 struct PackingMeasurement {
     long steps = 0;
-    double time = 0;             ///< [s]
-    double weight = 0;           ///< sum m g [N] (2D: of the thickness)
-    double bed_height = 0;       ///< highest grain top [m]
-    double solid_fraction = 0;   ///< in the sampling box (case card) [-]
-    double coordination = 0;     ///< 2 grain-grain contacts / grains [-]
-    long grain_contacts = 0;     ///< touching grain-grain contacts
-    long wall_contacts = 0;      ///< touching grain-wall contacts
-    long listed_pairs = 0;       ///< grain-grain pairs in the Verlet list
-    double sliding_fraction = 0; ///< contacts at the Coulomb limit / contacts
-    double floor_force = 0;      ///< vertical force of the floor on the grains [N]
-    double side_wall_force = 0;  ///< vertical (friction) force of the side walls [N]
-    double kinetic_energy = 0;   ///< translational + rotational [J]
-    double largest_speed = 0;    ///< [m/s]
-    double largest_overlap = 0;  ///< of the smaller radius [-]
-    double loop_seconds = 0;     ///< the step loop alone (no scene building, no measuring)
+    double time = 0;                 ///< [s]
+    double weight = 0;               ///< sum m g [N] (2D: of the thickness)
+    double bed_height = 0;           ///< highest grain top [m]
+    double solid_fraction = 0;       ///< in the sampling box (case card) [-]
+    double coordination = 0;         ///< 2 grain-grain contacts / grains [-]
+    long grain_contacts = 0;         ///< touching grain-grain contacts
+    long wall_contacts = 0;          ///< touching grain-wall contacts
+    long listed_pairs = 0;           ///< grain-grain pairs in the Verlet list
+    double sliding_fraction = 0;     ///< contacts at the Coulomb limit / contacts
+    double floor_force = 0;          ///< vertical force of the floor on the grains [N]
+    double side_wall_force = 0;      ///< vertical (friction) force of the side walls [N]
+    double kinetic_energy = 0;       ///< translational + rotational [J]
+    double largest_speed = 0;        ///< [m/s]
+    double largest_overlap = 0;      ///< of the smaller radius [-]
+    double loop_seconds = 0;         ///< the step loop alone (no scene building, no measuring)
+    double particle_bytes = 0;       ///< the particle arrays' storage [B]
+    double solver_bytes = 0;         ///< the solver's lists (contacts, pairs, grid) [B]
+    double contact_record_bytes = 0; ///< one contact of this model [B]
     double wall_seconds = 0;
 };
 

@@ -120,6 +120,9 @@ PackingMeasurement run(const PackingSetup& s, const Model& model, long vtk_every
     m.sliding_fraction = contacts > 0 ? double(sliding) / double(contacts) : 0.0;
     m.coordination = 2.0 * double(m.grain_contacts) / double(p.size());
     m.listed_pairs = long(solver.broad_phase().pairs().size());
+    m.particle_bytes = double(p.memory_bytes());
+    m.solver_bytes = double(solver.memory_bytes());
+    m.contact_record_bytes = double(dem::Solver<D, Model>::contact_record_bytes());
     m.wall_seconds = seconds_since(t0);
     return m;
 }

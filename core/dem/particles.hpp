@@ -31,6 +31,14 @@ template <int D> struct Particles {
 
     std::size_t size() const { return position.size(); }
 
+    /// Bytes of the arrays' storage (capacities).
+    std::size_t memory_bytes() const {
+        const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+        return bytes(position) + bytes(velocity) + bytes(force) + bytes(radius) + bytes(mass) +
+               bytes(fixed) + bytes(material) + bytes(angular_velocity) + bytes(torque) +
+               bytes(inertia) + bytes(clump);
+    }
+
     /// Append one particle (a solid sphere or disc: inertia 2/5 or 1/2 m r^2, at rest in
     /// rotation); returns its index.
     std::size_t add(const Vec<D>& x, const Vec<D>& v, double r, double m, bool is_fixed = false,

@@ -177,6 +177,18 @@ template <int D, class Model> class Solver {
     const geometry::BroadPhase<D>& broad_phase() const { return broad_; }
     /// Particle-wall pairs listed at the last build: (particle, wall), sorted.
     const std::vector<std::pair<int, int>>& wall_pairs() const { return wall_pairs_; }
+    /// Bytes of the solver's own storage (capacities; the scene's particles not included):
+    /// the three contact lists, the energy increments, the pair lists and the broad phase.
+    std::size_t memory_bytes() const {
+        const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+        return bytes(contacts_) + bytes(previous_) + bytes(ended_) + bytes(work_) +
+               bytes(ended_work_) + bytes(touched_) + broad_.memory_bytes() + bytes(wall_pairs_) +
+               bytes(wall_travel_) + bytes(reference_) + bytes(mobile_) + bytes(body_damping_) +
+               bytes(body_damping_torque_) + bytes(body_power_) + bytes(clump_pairs_) +
+               bytes(level_velocity_) + bytes(level_spin_);
+    }
+    /// Bytes of one contact record of this model.
+    static constexpr std::size_t contact_record_bytes() { return sizeof(contact_type); }
     /// Broad-phase builds so far (the first in the constructor).
     long pair_list_builds() const { return builds_; }
     const EnergyLedger& energy() const { return ledger_; }
@@ -580,8 +592,7 @@ template <int D, class Model> class Solver {
                      const geometry::ContactGeometry<D>& g) {
         auto& p = scene_.particles;
         const auto si = std::size_t(i), sj = std::size_t(partner);
-        // Built in place at the end of this step's list (a record is a few hundred bytes).
-        contact_type& c = contacts_.emplace_back();
+        contact_type c;
         c.particle = i;
         c.partner = partner;
         c.feature = feature;
@@ -638,11 +649,13 @@ template <int D, class Model> class Solver {
         c.tangential = out.tangential;
         c.rolling = out.rolling;
         check_contact(c, opened);
-        // Forces and torques on both bodies.
-        p.force[si] += c.force.total * g.normal;
-        if (kind == PartnerKind::particle) p.force[sj] -= c.force.total * g.normal;
+        // Forces and torques on both bodies (from the local copies: the record's fields
+        // would be re-read after every store into the particle arrays, which may alias).
+        const Vec<D> fn = out.normal.total * g.normal;
+        p.force[si] += fn;
+        if (kind == PartnerKind::particle) p.force[sj] -= fn;
         if constexpr (Model::frictional) {
-            const Vec<D>& ft = c.tangential.force;
+            const Vec<D> ft = out.tangential.force;
             p.force[si] += ft;
             p.torque[si] += moment_of<D>(Vec<D>(-kin.branch_length * g.normal), ft);
             if (kind == PartnerKind::particle) {
@@ -651,9 +664,11 @@ template <int D, class Model> class Solver {
             }
         }
         if constexpr (Model::rolling_type::active) {
-            p.torque[si] += c.rolling.torque;
-            if (kind == PartnerKind::particle) p.torque[sj] -= c.rolling.torque;
+            const auto torque = out.rolling.torque;
+            p.torque[si] += torque;
+            if (kind == PartnerKind::particle) p.torque[sj] -= torque;
         }
+        contacts_.push_back(c);
     }
 
     MaterialPair material_pair(const contact_type& c) const {
