@@ -11,10 +11,9 @@
 #define BOOST_TEST_MODULE crosscode_packing_export
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/lammps_installed.hpp"
 #include "verification/support/scratch.hpp"
 
-#include "cases/crosscode/lammps_driver.hpp"
-#include "cases/crosscode/peer_program.hpp"
 #include "cases/packing/case.hpp"
 
 #include "dem/contact_model/contact_model.hpp"
@@ -36,23 +35,9 @@ using namespace demefg::cases;
 namespace utf = boost::unit_test;
 namespace fs = std::filesystem;
 
-const std::optional<crosscode::PeerProgram>& lammps() {
-    static const std::optional<crosscode::PeerProgram> installed = crosscode::find_lammps();
-    return installed;
-}
-
-struct AnnounceAbsentPeer {
-    AnnounceAbsentPeer() {
-        if (!lammps())
-            std::cerr << "crosscode_packing_export: LAMMPS is not installed (neither lmp nor "
-                         "lmp_serial on PATH): skipped; `apt-get install lammps` enables it.\n";
-    }
-};
-BOOST_TEST_GLOBAL_FIXTURE(AnnounceAbsentPeer);
-
-utf::assertion_result peer_installed(utf::test_unit_id) {
-    return utf::assertion_result(lammps().has_value());
-}
+using demefg::verification::AnnounceAbsentLammps;
+using demefg::verification::lammps;
+BOOST_TEST_GLOBAL_FIXTURE(AnnounceAbsentLammps);
 
 constexpr long steps = 400;
 constexpr double gravity_factor = 3.0;
@@ -174,7 +159,7 @@ BOOST_AUTO_TEST_CASE(the_exported_columns_move_in_lammps_as_in_the_kernel,
                      *utf::description("3D 500 spheres and 2D 300 discs, 400 steps at 3 g: "
                                        "positions within 1e-13 m, every grain's contact force "
                                        "within what the position and velocity gaps allow") *
-                         utf::precondition(peer_installed)) {
+                         utf::precondition(demefg::verification::lammps_installed)) {
     compare<3>(500);
     compare<2>(300);
 }

@@ -11,10 +11,9 @@
 #define BOOST_TEST_MODULE crosscode_restitution_export
 #include <boost/test/unit_test.hpp>
 
+#include "verification/support/lammps_installed.hpp"
 #include "verification/support/scratch.hpp"
 
-#include "cases/crosscode/lammps_driver.hpp"
-#include "cases/crosscode/peer_program.hpp"
 #include "cases/framework/study.hpp"
 #include "cases/restitution/case.hpp"
 
@@ -35,23 +34,9 @@ using namespace demefg::cases;
 namespace utf = boost::unit_test;
 namespace fs = std::filesystem;
 
-const std::optional<crosscode::PeerProgram>& lammps() {
-    static const std::optional<crosscode::PeerProgram> installed = crosscode::find_lammps();
-    return installed;
-}
-
-struct AnnounceAbsentPeer {
-    AnnounceAbsentPeer() {
-        if (!lammps())
-            std::cerr << "crosscode_restitution_export: LAMMPS is not installed (neither lmp nor "
-                         "lmp_serial on PATH): skipped; `apt-get install lammps` enables it.\n";
-    }
-};
-BOOST_TEST_GLOBAL_FIXTURE(AnnounceAbsentPeer);
-
-utf::assertion_result peer_installed(utf::test_unit_id) {
-    return utf::assertion_result(lammps().has_value());
-}
+using demefg::verification::AnnounceAbsentLammps;
+using demefg::verification::lammps;
+BOOST_TEST_GLOBAL_FIXTURE(AnnounceAbsentLammps);
 
 /// What the deck printed: "demefg-restitution step N z Z vz V" (y, vy in 2D), then
 /// "demefg-restitution e E" once the bead is off the base.
@@ -135,7 +120,7 @@ BOOST_AUTO_TEST_CASE(the_exported_drop_moves_in_lammps_as_in_the_kernel,
                                        "and Hertz stiffness-proportional): the bead's height "
                                        "within 1e-12 m and speed within 1e-9 V at the kernel's "
                                        "end of contact, at the same step") *
-                         utf::precondition(peer_installed)) {
+                         utf::precondition(demefg::verification::lammps_installed)) {
     compare({});
     compare({{"dimension", "2"}, {"damping_ratio", "0.5"}, {"tension", "no_tension"}});
     compare({{"dashpot", "stiffness_proportional"}, {"stiffness_damping", "2e-5"}});
