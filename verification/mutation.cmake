@@ -8,4 +8,11 @@ if(DEMEFG_PYTHON3)
                             --source ${PROJECT_SOURCE_DIR}
                     USES_TERMINAL VERBATIM
                     COMMENT "Mutation testing: every mutant of verification/mutation/catalogue.txt")
+  # The catalogue kept in step with the code: every mutant's fragment occurs exactly once in
+  # its file (mutate.py --list checks them all and runs nothing), so an edit of the kernel that
+  # moves a fragment fails here rather than at the next by-hand run of the harness.
+  add_test(NAME mutation_catalogue
+           COMMAND ${DEMEFG_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/mutation/mutate.py --list
+                   --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mutation_catalogue PROPERTIES LABELS unit)
 endif()
