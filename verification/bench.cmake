@@ -6,3 +6,5 @@ demefg_add_test(bench_lammps_packing SOURCES bench_lammps_packing.cpp LABELS ben
                 LIBS demefg_cases)
 demefg_add_test(bench_lammps_mpi_forces SOURCES bench_lammps_mpi_forces.cpp LABELS bench
                 LIBS demefg_cases)
+demefg_add_test(bench_packing_scaling SOURCES bench_packing_scaling.cpp LABELS bench
+                LIBS demefg_cases)

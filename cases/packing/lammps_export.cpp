@@ -111,7 +111,9 @@ std::string deck(const PackingSetup& s, const Parameters& p, const dem::Scene<D>
       << "#   F_n = k_n delta + gamma_n m_eff v_n, k_n = series of the grains' "
       << exact(s.grain_normal_stiffness) << " N/m (thesis eq. 3.1)\n"
       << "#   gamma_n = 2 zeta sqrt(k_n / m_eff) at the mean pair (m_eff = m/2), zeta = "
-      << exact(s.damping_ratio) << "\n";
+      << exact(s.damping_ratio) << "\n"
+      << "#   (LAMMPS's first force sees v(0), demefg's leapfrog the lagged v(0) - (dt/2) a(0):\n"
+         "#   with a dashpot the first kicks differ by ~ gamma_n dt/2 of dt a(0), then damped)\n";
     if (friction)
         o << "#   shear spring k_t = series of " << exact(s.grain_shear_stiffness)
           << " N/m, no tangential dashpot (gamma_t = 0), Coulomb mu = " << exact(s.friction)
