@@ -6,6 +6,7 @@
 // gamma_n per type pair).
 #include "cases/packing/case.hpp"
 
+#include "cases/framework/lammps_deck.hpp"
 #include "cases/framework/study.hpp"
 
 #include <algorithm>
@@ -86,11 +87,7 @@ std::string deck(const PackingSetup& s, const Parameters& p, const dem::Scene<D>
     const double r_min =
         *std::min_element(scene.particles.radius.begin(), scene.particles.radius.end());
     std::ostringstream o;
-    o << "# demefg export lammps packing: the packing case's scene and contact law for LAMMPS\n"
-         "# (GRANULAR package; written for and run with the Debian build, 29 Sep 2021).\n"
-         "# Parameters (demefg run packing --set ... gives the same scene):\n";
-    for (const auto& spec : p.specs())
-        o << "#   " << spec.name << " = " << p.text(spec.name) << "\n";
+    o << lammps_deck_header(p, "the packing case's scene and contact law");
     o << "# Derived: box_width = " << exact(s.box_width) << " m, dt = " << exact(s.dt)
       << " s (stable limit " << exact(s.stable_dt) << " s), steps = " << s.steps << "\n";
     o << "# Run: lmp -in in.packing   (under MPI: mpirun -np N lmp -in in.packing)\n"

@@ -20,6 +20,8 @@
 // reproduces a given zeta exactly.
 #include "cases/restitution/case.hpp"
 
+#include "cases/framework/lammps_deck.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -58,11 +60,7 @@ std::string deck(const RestitutionSetup& s, const Parameters& p) {
     const double r = s.radius;
     const std::string up = three_d ? "z" : "y";
     std::ostringstream o;
-    o << "# demefg export lammps restitution: the drop test's scene and contact law for LAMMPS\n"
-         "# (GRANULAR package; written for and run with the Debian build, 29 Sep 2021).\n"
-         "# Parameters (demefg run restitution --set ... runs the same scene):\n";
-    for (const auto& spec : p.specs())
-        o << "#   " << spec.name << " = " << p.text(spec.name) << "\n";
+    o << lammps_deck_header(p, "the drop test's scene and contact law");
     o << "# Derived: mass m = " << format_number(s.mass) << " kg"
       << (three_d ? "" : " (per thickness)")
       << ", impact speed V = " << format_number(s.impact_speed)
