@@ -41,7 +41,8 @@
 //   2 d_max below the bed's top, the box's full width), coordination (2 grain contacts / N),
 //   contacts, listed pairs, sliding fraction, kinetic energy, largest speed and overlap,
 //   particle-steps per second.
-// Labels: stress (packing_case test), bench (bench_packing, bench_lammps_packing).
+// Labels: verification (packing_case test), crosscode (crosscode_packing_export), bench
+//   (bench_packing, bench_lammps_packing, bench_lammps_mpi_forces, bench_packing_scaling).
 // Sample runs:
 //   demefg run packing --set particles=1000
 //   demefg run packing --set dimension=2 --set particles=2000 --vtk 20000

@@ -23,11 +23,13 @@
 //   the touch and (with a dashpot) jumps, so e converges at first order in dt for damped
 //   contacts and at second order for elastic ones; the studies measure the order.
 // The kernel run: cases/restitution/drop.cpp.
-// Labels: verification (restitution studies), stress (bad input, stability).
+// Labels: verification (restitution studies), stress (bad input, stability), crosscode
+//   (crosscode_restitution_export: the LAMMPS export, cases/restitution/lammps_export.cpp).
 // Sample runs:
 //   demefg run restitution
 //   demefg run restitution --set model=hertz --set shear_modulus=3e10 --set poisson_ratio=0.3
 //   demefg oracle restitution --set damping_ratio=0.5 --set tension=no_tension --out out/o
+//   demefg export lammps restitution --set damping_ratio=0.3 --out out/lmp
 // ============================================================================================
 #include "cases/restitution/case.hpp"
 
