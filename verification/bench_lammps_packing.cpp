@@ -5,7 +5,7 @@
 // mass_velocity) exported by `demefg export lammps` (cases/packing/lammps_export.cpp), at the
 // same dt = 5e-8 s and the same number of steps, one process and one thread each
 // (OMP_NUM_THREADS=1), frictional (gran/hooke/history) and frictionless (gran/hooke), 3D and
-// 2D. Repetitions interleaved (demefg, LAMMPS, demefg, ...), five each, medians; the step
+// 2D. Repetitions interleaved (demefg, LAMMPS, demefg, ...), nine each, medians; the step
 // loops alone on both sides (LAMMPS's "Loop time", demefg's step loop). Prints the ratio
 // demefg / LAMMPS in particle-steps per second. Asserts nothing about time.
 #define BOOST_TEST_MODULE bench_lammps_packing
@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr long steps = 2000;
-constexpr int repetitions = 5;
+constexpr int repetitions = 9; // five were too few on a shared machine (ratios moved +-30 %)
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());

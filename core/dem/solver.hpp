@@ -134,8 +134,10 @@ template <int D, class Model> class Solver {
         bp.method = options.broad_phase;
         broad_ = geometry::BroadPhase<D>(bp);
         wall_travel_.assign(scene.walls.size(), 0.0);
-        contacts_.reserve(16 + 4 * scene.particles.size());
-        previous_.reserve(16 + 4 * scene.particles.size());
+        // One contact per particle to start (a column's); a denser scene grows the two lists in
+        // its first steps, and they keep their size after (the swap keeps both capacities).
+        contacts_.reserve(16 + scene.particles.size());
+        previous_.reserve(16 + scene.particles.size());
         // v^{-1/2} = v(0) - dt/2 a(0), a(0) with the dashpots seeing v(0); omega likewise.
         body_power_.assign(scene.particles.size(), 0.0);
         compute_forces();
