@@ -70,17 +70,10 @@ void common_outputs(CaseResult& r, const PackingSetup& s) {
 }
 
 /// The bed's weight from the scene's masses (the kernel's particle_mass of the same radii).
-double bed_weight(const PackingSetup& s) {
+template <int D> double bed_weight(const PackingSetup& s) {
     double w = 0;
-    if (s.dimension == 3) {
-        const auto scene = packing_scene<3>(s);
-        for (double m : scene.particles.mass)
-            w += m * s.gravity;
-    } else {
-        const auto scene = packing_scene<2>(s);
-        for (double m : scene.particles.mass)
-            w += m * s.gravity;
-    }
+    for (double m : packing_scene<D>(s).particles.mass)
+        w += m * s.gravity;
     return w;
 }
 
@@ -133,7 +126,7 @@ CaseInfo packing_case_info() {
         CaseResult r;
         r.engine = "oracle";
         common_outputs(r, s);
-        const double w = bed_weight(s);
+        const double w = s.dimension == 3 ? bed_weight<3>(s) : bed_weight<2>(s);
         r.output("weight", w);
         r.output("vertical_wall_force", w);
         r.output("force_balance_error", 0.0);

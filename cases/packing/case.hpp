@@ -49,7 +49,8 @@ struct PackingSetup {
     double wall_contact_normal_stiffness() const;
     double pair_shear_stiffness() const;
     double wall_contact_shear_stiffness() const;
-    double mean_grain_mass() const; ///< at the mean radius [kg] (2D: of the thickness)
+    double grain_mass(double radius) const; ///< [kg] (2D: of the thickness)
+    double mean_grain_mass() const;         ///< at the mean radius [kg]
 };
 
 /// Build and validate; throws UsageError naming the offending parameter.

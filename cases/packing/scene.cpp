@@ -3,21 +3,12 @@
 #include "cases/framework/splitmix64.hpp"
 #include "cases/packing/case.hpp"
 
-#include "dem/particles.hpp"
-
 #include <cmath>
 #include <vector>
 
 namespace demefg::cases {
 
 namespace {
-
-template <int D> double mass_of(const PackingSetup& s, double r) {
-    if constexpr (D == 3)
-        return dem::particle_mass<3>(s.density, r);
-    else
-        return dem::particle_mass<2>(s.density, r, s.thickness);
-}
 
 /// Materials 0 (grains) and 1 (walls). The dashpot parameters of a pair are the mean of its
 /// two materials (dem/material.hpp): the wall's gamma_n is set so that the grain-wall mean is
@@ -70,7 +61,7 @@ template <int D> dem::Scene<D> packing_scene(const PackingSetup& s) {
             for (int d = 0; d < D; ++d)
                 x[d] += 0.09 * s.radius_max * random.symmetric();
             const double r = radius[std::size_t(i)];
-            scene.particles.add(x, Vec<D>::Zero(), r, mass_of<D>(s, r));
+            scene.particles.add(x, Vec<D>::Zero(), r, s.grain_mass(r));
         }
     } else {
         // Columns on a grid of pitch L / n >= 2 r_max: each grain rests on the one below (or
@@ -82,7 +73,7 @@ template <int D> dem::Scene<D> packing_scene(const PackingSetup& s) {
         std::vector<double> carried(std::size_t(s.particles), 0.0); // weight on contact below
         for (int i = s.particles - 1; i >= 0; --i) {
             const int above = i + columns;
-            carried[std::size_t(i)] = mass_of<D>(s, radius[std::size_t(i)]) * s.gravity +
+            carried[std::size_t(i)] = s.grain_mass(radius[std::size_t(i)]) * s.gravity +
                                       (above < s.particles ? carried[std::size_t(above)] : 0.0);
         }
         std::vector<double> top(std::size_t(columns), 0.0);
@@ -97,7 +88,7 @@ template <int D> dem::Scene<D> packing_scene(const PackingSetup& s) {
             x[0] = (col % n + 0.5) * pitch;
             if constexpr (D == 3) x[1] = (col / n + 0.5) * pitch;
             x[D - 1] = z;
-            scene.particles.add(x, Vec<D>::Zero(), r, mass_of<D>(s, r));
+            scene.particles.add(x, Vec<D>::Zero(), r, s.grain_mass(r));
         }
     }
     for (int d = 0; d < D; ++d) {

@@ -19,34 +19,35 @@ namespace {
 // Thesis Table 3-1 (sand; walls) and chapter 3's box (60 x 60 mm, about 6,000 sand grains).
 constexpr int default_count_3d = 6000, default_count_2d = 5000;      // grains
 constexpr double default_width_3d = 0.060, default_width_2d = 0.270; // [m] at those counts
-// A generous estimate of the memory a grain costs (its arrays, about 6 listed pairs and 4
-// contact records at the frictional model's 144 bytes, the cell grid), used only to refuse a
-// count that cannot fit before any work.
+// A generous estimate of the memory a grain costs, used only to refuse a count that cannot
+// fit before any work: bench_packing_scaling measures 0.9-1.0 kB per sphere (arrays, the two
+// contact lists at the frictional model's 288-byte record, listed pairs, cell grid), and a
+// denser pour grows the contact lists to about 3 records per grain.
 constexpr double bytes_per_grain = 2048.0;
 constexpr double memory_cap = 16.0 * 1024 * 1024 * 1024; // [bytes]
 
-double series(double a, double b) {
-    return 1.0 / (1.0 / a + 1.0 / b);
-}
-
 } // namespace
 
+// The contacts' stiffnesses as the kernel's mixing rule forms them (dem::series_stiffness, thesis
+// eq. 3.1-3.2), so the columns' overlaps, the stable step and the export use its values.
 double PackingSetup::pair_normal_stiffness() const {
-    return series(grain_normal_stiffness, grain_normal_stiffness);
+    return dem::series_stiffness(grain_normal_stiffness, grain_normal_stiffness);
 }
 double PackingSetup::wall_contact_normal_stiffness() const {
-    return series(grain_normal_stiffness, wall_normal_stiffness);
+    return dem::series_stiffness(grain_normal_stiffness, wall_normal_stiffness);
 }
 double PackingSetup::pair_shear_stiffness() const {
-    return series(grain_shear_stiffness, grain_shear_stiffness);
+    return dem::series_stiffness(grain_shear_stiffness, grain_shear_stiffness);
 }
 double PackingSetup::wall_contact_shear_stiffness() const {
-    return series(grain_shear_stiffness, wall_shear_stiffness);
+    return dem::series_stiffness(grain_shear_stiffness, wall_shear_stiffness);
+}
+double PackingSetup::grain_mass(double radius) const {
+    return dimension == 3 ? dem::particle_mass<3>(density, radius)
+                          : dem::particle_mass<2>(density, radius, thickness);
 }
 double PackingSetup::mean_grain_mass() const {
-    const double r = 0.5 * (radius_min + radius_max);
-    return dimension == 3 ? dem::particle_mass<3>(density, r)
-                          : dem::particle_mass<2>(density, r, thickness);
+    return grain_mass(0.5 * (radius_min + radius_max));
 }
 
 Parameters packing_parameters() {
@@ -144,9 +145,7 @@ PackingSetup packing_setup(const Parameters& p) {
 
     // The lightest grain decides the step: its pair with an equal grain (m_c = m/2, k_n/2) and
     // its wall contact (m_c = m); the shear spring on (2/7) m_c (1/3 for a disc).
-    const double m_light = s.dimension == 3
-                               ? dem::particle_mass<3>(s.density, s.radius_min)
-                               : dem::particle_mass<2>(s.density, s.radius_min, s.thickness);
+    const double m_light = s.grain_mass(s.radius_min);
     require_on_scale(p, "the lightest grain's mass", m_light, "kg",
                      {"radius_min", "density", "thickness"});
     const double m_mean = s.mean_grain_mass();
